@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// Command-line arguments of one subcommand: positionals, `--name value` options and
+/// `--flag` switches, checked against what the subcommand accepts.
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace soilfabric::cli {
+
+/// What a subcommand accepts.
+struct ArgumentSpec {
+  std::string command;                  ///< e.g. "gsd", for messages.
+  std::set<std::string> value_options;  ///< e.g. {"--out", "--csv"}.
+  std::set<std::string> flags;          ///< e.g. {"--json"}.
+  std::size_t max_positionals = 1;
+};
+
+class Arguments {
+ public:
+  /// Parses `args` (without the program and subcommand names). Throws InputError naming
+  /// an unknown option, a missing value or too many positionals.
+  Arguments(const std::vector<std::string>& args, const ArgumentSpec& spec);
+
+  const std::vector<std::string>& positionals() const { return positionals_; }
+  std::optional<std::string> value(const std::string& option) const;
+  /// The value of a required option; throws InputError naming it if absent.
+  std::string required(const std::string& option) const;
+  bool flag(const std::string& name) const { return flags_.count(name) != 0; }
+
+ private:
+  std::string command_;
+  std::vector<std::string> positionals_;
+  std::map<std::string, std::string> values_;
+  std::set<std::string> flags_;
+};
+
+}  // namespace soilfabric::cli

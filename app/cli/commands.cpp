@@ -1,0 +1,24 @@
+#include "cli/commands.hpp"
+
+namespace soilfabric::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"gsd", "print the grading curve's interval table, Cu, Cc and class",
+       "usage: soilfabric-cli gsd [SCENE] [--json]\n"
+       "  Splits the scene's grading curve into equal-mass intervals and counts the\n"
+       "  particles of the specimen (coarse to fine, remainder carried to finer).\n"
+       "  SCENE    scene file (JSON); the built-in default scene when omitted\n"
+       "  --json   print JSON (diameters in m, masses in kg) instead of a table\n",
+       runGsdCommand},
+      {"run", "run every available stage of the pipeline and write the results",
+       "usage: soilfabric-cli run [SCENE] [--out DIR]\n"
+       "  Runs the pipeline on SCENE (the built-in default scene when omitted) and writes\n"
+       "  DIR/scene.json (the complete scene), gsd.json, intervals.csv and\n"
+       "  particle-list.h5. DIR defaults to ./results.\n",
+       runRunCommand},
+  };
+  return table;
+}
+
+}  // namespace soilfabric::cli

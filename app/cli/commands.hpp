@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// The subcommands of soilfabric-cli. Each takes its arguments (after the subcommand
+/// name) and returns the exit code; input errors are thrown as InputError.
+
+#include <string>
+#include <vector>
+
+namespace soilfabric::cli {
+
+using Args = std::vector<std::string>;
+
+int runGsdCommand(const Args& args);
+int runRunCommand(const Args& args);
+
+/// One row of the subcommand table.
+struct Command {
+  const char* name;
+  const char* summary;
+  const char* help;  ///< Full usage text for `--help`.
+  int (*run)(const Args&);
+};
+
+/// All subcommands, in the order `--help` lists them.
+const std::vector<Command>& commands();
+
+}  // namespace soilfabric::cli

@@ -1,0 +1,39 @@
+# soilfabric_core: the method, with no Qt and no VTK (Eigen, OpenMP, HDF5, JSON only).
+configure_file(common/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.hpp @ONLY)
+# Embed the default scene; re-run configure when it changes.
+set(SOILFABRIC_DEFAULT_SCENE_FILE ${PROJECT_SOURCE_DIR}/resources/scenes/default.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SOILFABRIC_DEFAULT_SCENE_FILE})
+file(READ ${SOILFABRIC_DEFAULT_SCENE_FILE} SOILFABRIC_DEFAULT_SCENE)
+configure_file(scene/default_scene.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/default_scene.hpp @ONLY)
+
+add_library(soilfabric_core STATIC
+  common/error.cpp
+  common/number_format.cpp
+  geometry/container.cpp
+  gsd/grading_curve.cpp
+  gsd/equal_mass_intervals.cpp
+  gsd/particle_list.cpp
+  gsd/gsd_report.cpp
+  io/atomic_file.cpp
+  io/hdf5_file.cpp
+  io/result_file.cpp
+  io/csv_export.cpp
+  io/gsd_json.cpp
+  model/particle_set.cpp
+  scene/scene.cpp
+  scene/json_fields.cpp
+  scene/scene_reader.cpp
+  scene/scene_writer.cpp
+)
+target_include_directories(soilfabric_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(soilfabric_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PRIVATE soilfabric_warnings)
+# HDF5 is an implementation detail of core/io, but its header is in hdf5_file.hpp.
+target_include_directories(soilfabric_core PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(soilfabric_core PUBLIC ${HDF5_C_LIBRARIES})
+target_compile_definitions(soilfabric_core PUBLIC ${HDF5_DEFINITIONS})
+set_target_properties(soilfabric_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

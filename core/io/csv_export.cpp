@@ -1,0 +1,77 @@
+#include "io/csv_export.hpp"
+
+#include <cstdio>
+#include <memory>
+
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "io/atomic_file.hpp"
+
+namespace soilfabric {
+
+namespace {
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+// A CSV file being written under a temporary name; commit() makes it appear.
+class CsvOutput {
+ public:
+  CsvOutput(const std::string& path, const char* header) : path_(path), atomic_(path) {
+    out_.reset(std::fopen(atomic_.tempPath().c_str(), "w"));
+    if (!out_) throw Error("cannot create " + path);
+    std::fprintf(out_.get(), "%s\n", header);
+  }
+  void write(const std::string& line) { std::fputs(line.c_str(), out_.get()); }
+  void commit() {
+    if (std::fflush(out_.get()) != 0 || std::ferror(out_.get())) {
+      throw Error("writing " + path_ + " failed");
+    }
+    out_.reset();
+    atomic_.commit();
+  }
+
+ private:
+  std::string path_;
+  AtomicFileWrite atomic_;
+  std::unique_ptr<std::FILE, FileCloser> out_;
+};
+
+void appendNumber(std::string& line, double v) { line.append(",").append(formatRoundTrip(v)); }
+}  // namespace
+
+void writeParticlesCsv(const std::string& path, const ParticleSet& ps) {
+  CsvOutput out(path, kParticlesCsvHeader);
+  std::string line;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    line = std::to_string(i);
+    const auto add = [&line](double v) { appendNumber(line, v); };
+    for (int k = 0; k < 3; ++k) add(ps.position[i][k]);
+    add(ps.radius[i]);
+    for (int k = 0; k < 3; ++k) add(ps.velocity[i][k]);
+    for (int k = 0; k < 3; ++k) add(ps.angular_velocity[i][k]);
+    line.append(",").append(std::to_string(ps.interval[i]));
+    line.append(",").append(fabricClassName(ps.fabric[i])).append("\n");
+    out.write(line);
+  }
+  out.commit();
+}
+
+void writeIntervalsCsv(const std::string& path, const ParticleList& list) {
+  CsvOutput out(path, kIntervalsCsvHeader);
+  for (const IntervalCount& c : list.intervals) {
+    std::string line = std::to_string(c.interval.index);
+    appendNumber(line, c.interval.d_begin);
+    appendNumber(line, c.interval.d_end);
+    appendNumber(line, c.interval.d);
+    appendNumber(line, c.interval.mass_fraction);
+    line.append(",").append(std::to_string(c.count));
+    appendNumber(line, c.particle_mass);
+    appendNumber(line, c.mass_asked);
+    appendNumber(line, c.mass_realised);
+    out.write(line + "\n");
+  }
+  out.commit();
+}
+
+}  // namespace soilfabric

@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// CSV tables for spreadsheets and scripts (shared/design/interfaces.md), numbers in
+/// round-trip precision, written atomically.
+
+#include <string>
+
+#include "gsd/particle_list.hpp"
+#include "model/particle_set.hpp"
+
+namespace soilfabric {
+
+/// Header of particles.csv.
+inline constexpr const char* kParticlesCsvHeader =
+    "id,x,y,z,radius,vx,vy,vz,wx,wy,wz,interval,fabric";
+
+/// Writes particles.csv: one row per particle, id = index, fabric PF / LP / empty.
+/// Throws Error on I/O failure (no partial file is left under `path`).
+void writeParticlesCsv(const std::string& path, const ParticleSet& particles);
+
+/// Header of intervals.csv.
+inline constexpr const char* kIntervalsCsvHeader =
+    "index,d_begin,d_end,d,mass_fraction,count,particle_mass,mass_asked,mass_realised";
+
+/// Writes intervals.csv: the particle list per size interval (m, kg). Throws Error on
+/// I/O failure.
+void writeIntervalsCsv(const std::string& path, const ParticleList& list);
+
+}  // namespace soilfabric

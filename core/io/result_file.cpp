@@ -1,0 +1,216 @@
+#include "io/result_file.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "common/version.hpp"
+#include "io/atomic_file.hpp"
+#include "io/hdf5_file.hpp"
+
+namespace soilfabric {
+
+namespace {
+
+constexpr const char* kUnits = "SI: m, kg, s, N, Pa, rad; percent passing in %";
+
+// Vec3 arrays are stored as N x 3 row-major doubles.
+std::vector<double> flatten(const std::vector<Vec3>& v) {
+  std::vector<double> out(3 * v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (int k = 0; k < 3; ++k) out[3 * i + static_cast<std::size_t>(k)] = v[i][k];
+  }
+  return out;
+}
+
+std::vector<Vec3> unflatten(const std::vector<double>& flat) {
+  std::vector<Vec3> out(flat.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+  return out;
+}
+
+void writeGsd(hid_t file, const GsdReport& gsd) {
+  hdf5::Handle group = hdf5::createGroup(file, "gsd");
+  std::vector<double> d, p;
+  for (const GradingPoint& point : gsd.curve.points()) {
+    d.push_back(point.diameter);
+    p.push_back(point.percent_passing);
+  }
+  hdf5::writeDoubles(group.get(), "curve_diameter", d.data(), d.size(), 1, "m");
+  hdf5::writeDoubles(group.get(), "curve_percent_passing", p.data(), p.size(), 1, "%");
+  hdf5::writeDoubleAttribute(group.get(), "d10", gsd.d10);
+  hdf5::writeDoubleAttribute(group.get(), "d30", gsd.d30);
+  hdf5::writeDoubleAttribute(group.get(), "d60", gsd.d60);
+  hdf5::writeDoubleAttribute(group.get(), "cu", gsd.cu);
+  hdf5::writeDoubleAttribute(group.get(), "cc", gsd.cc);
+  hdf5::writeStringAttribute(group.get(), "class", gradingClassName(gsd.grading_class));
+  hdf5::writeDoubleAttribute(group.get(), "solid_mass", gsd.list.solid_mass);
+  hdf5::writeDoubleAttribute(group.get(), "unrealised_mass", gsd.list.unrealised_mass);
+
+  const std::size_t n = gsd.list.intervals.size();
+  std::vector<double> d_begin(n), d_end(n), d_rep(n), fraction(n), particle_mass(n), asked(n),
+      realised(n);
+  std::vector<std::int64_t> count(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const IntervalCount& c = gsd.list.intervals[i];
+    d_begin[i] = c.interval.d_begin;
+    d_end[i] = c.interval.d_end;
+    d_rep[i] = c.interval.d;
+    fraction[i] = c.interval.mass_fraction;
+    particle_mass[i] = c.particle_mass;
+    asked[i] = c.mass_asked;
+    realised[i] = c.mass_realised;
+    count[i] = c.count;
+  }
+  hdf5::Handle table = hdf5::createGroup(group.get(), "intervals");
+  hdf5::writeDoubles(table.get(), "d_begin", d_begin.data(), n, 1, "m");
+  hdf5::writeDoubles(table.get(), "d_end", d_end.data(), n, 1, "m");
+  hdf5::writeDoubles(table.get(), "d", d_rep.data(), n, 1, "m");
+  hdf5::writeDoubles(table.get(), "mass_fraction", fraction.data(), n, 1, "1");
+  hdf5::writeDoubles(table.get(), "particle_mass", particle_mass.data(), n, 1, "kg");
+  hdf5::writeDoubles(table.get(), "mass_asked", asked.data(), n, 1, "kg");
+  hdf5::writeDoubles(table.get(), "mass_realised", realised.data(), n, 1, "kg");
+  hdf5::writeInt64s(table.get(), "count", count.data(), n, "1");
+}
+
+GsdReport readGsd(hid_t file, const std::string& context) {
+  hdf5::Handle group = hdf5::openGroup(file, "gsd", context);
+  const std::string where = context + " /gsd";
+  const std::vector<double> d =
+      hdf5::readDoubles(group.get(), "curve_diameter", hdf5::kAnyRows, 1, where);
+  const std::vector<double> p =
+      hdf5::readDoubles(group.get(), "curve_percent_passing", d.size(), 1, where);
+  std::vector<GradingPoint> points;
+  for (std::size_t i = 0; i < d.size(); ++i) points.push_back({d[i], p[i]});
+  GradingCurve curve = [&] {
+    try {
+      return GradingCurve(points, "/gsd/curve");
+    } catch (const InputError& e) {
+      throw InputError(context + ": stored grading curve is invalid: " + e.what());
+    }
+  }();
+
+  hdf5::Handle table = hdf5::openGroup(group.get(), "intervals", where);
+  const std::string twhere = where + "/intervals";
+  const std::vector<std::int64_t> count =
+      hdf5::readInt64s(table.get(), "count", hdf5::kAnyRows, twhere);
+  const std::size_t n = count.size();
+  const auto column = [&](const char* name) {
+    return hdf5::readDoubles(table.get(), name, n, 1, twhere);
+  };
+  const std::vector<double> d_begin = column("d_begin"), d_end = column("d_end"),
+                            d_rep = column("d"), fraction = column("mass_fraction"),
+                            particle_mass = column("particle_mass"), asked = column("mass_asked"),
+                            realised = column("mass_realised");
+  ParticleList list;
+  list.solid_mass = hdf5::readDoubleAttribute(group.get(), "solid_mass", where);
+  list.unrealised_mass = hdf5::readDoubleAttribute(group.get(), "unrealised_mass", where);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (count[i] < 0 || !(d_rep[i] > 0.0) || !std::isfinite(realised[i])) {
+      throw InputError(twhere + ": row " + std::to_string(i) +
+                       " is impossible (negative count or size)");
+    }
+    IntervalCount c;
+    c.interval = {static_cast<int>(i), d_begin[i], d_end[i], d_rep[i], fraction[i]};
+    c.particle_mass = particle_mass[i];
+    c.count = count[i];
+    c.mass_asked = asked[i];
+    c.mass_realised = realised[i];
+    list.total_count += c.count;
+    list.realised_mass += c.mass_realised;
+    list.intervals.push_back(c);
+  }
+  return makeGsdReport(std::move(curve), std::move(list));
+}
+
+void writeParticles(hid_t file, const ParticleSet& ps) {
+  hdf5::Handle group = hdf5::createGroup(file, "particles");
+  const std::size_t n = ps.size();
+  std::vector<std::int8_t> fabric(n), fixed(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    fabric[i] = static_cast<std::int8_t>(ps.fabric[i]);
+    fixed[i] = static_cast<std::int8_t>(ps.fixed[i] != 0);
+  }
+  hdf5::writeDoubles(group.get(), "position", flatten(ps.position).data(), n, 3, "m");
+  hdf5::writeDoubles(group.get(), "velocity", flatten(ps.velocity).data(), n, 3, "m/s");
+  hdf5::writeDoubles(group.get(), "angular_velocity", flatten(ps.angular_velocity).data(), n, 3,
+                     "rad/s");
+  hdf5::writeDoubles(group.get(), "radius", ps.radius.data(), n, 1, "m");
+  hdf5::writeDoubles(group.get(), "density", ps.density.data(), n, 1, "kg/m^3");
+  hdf5::writeInt32s(group.get(), "interval", ps.interval.data(), n, "index, 0 coarsest, -1 none");
+  hdf5::writeInt8s(group.get(), "fabric", fabric.data(), n, "1 PF, 0 LP, -1 not analysed");
+  hdf5::writeInt8s(group.get(), "fixed", fixed.data(), n, "1 fixed, 0 free");
+}
+
+ParticleSet readParticles(hid_t file, const std::string& context) {
+  hdf5::Handle group = hdf5::openGroup(file, "particles", context);
+  const std::string where = context + " /particles";
+  ParticleSet ps;
+  ps.radius = hdf5::readDoubles(group.get(), "radius", hdf5::kAnyRows, 1, where);
+  const std::size_t n = ps.radius.size();
+  ps.position = unflatten(hdf5::readDoubles(group.get(), "position", n, 3, where));
+  ps.velocity = unflatten(hdf5::readDoubles(group.get(), "velocity", n, 3, where));
+  ps.angular_velocity = unflatten(hdf5::readDoubles(group.get(), "angular_velocity", n, 3, where));
+  ps.density = hdf5::readDoubles(group.get(), "density", n, 1, where);
+  ps.interval = hdf5::readInt32s(group.get(), "interval", n, where);
+  const std::vector<std::int8_t> fabric = hdf5::readInt8s(group.get(), "fabric", n, where);
+  const std::vector<std::int8_t> fixed = hdf5::readInt8s(group.get(), "fixed", n, where);
+  ps.fabric.resize(n);
+  ps.fixed.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = ps.position[i].allFinite() && ps.velocity[i].allFinite() &&
+                        ps.angular_velocity[i].allFinite();
+    if (!finite || !(ps.radius[i] > 0.0) || !(ps.density[i] > 0.0) ||
+        !std::isfinite(ps.radius[i]) || !std::isfinite(ps.density[i]) || fabric[i] < -1 ||
+        fabric[i] > 1 || ps.interval[i] < -1 || fixed[i] < 0 || fixed[i] > 1) {
+      throw InputError(where + ": particle " + std::to_string(i) +
+                       " has impossible values (non-finite state, radius or density <= 0, or "
+                       "unknown class)");
+    }
+    ps.fabric[i] = static_cast<FabricClass>(fabric[i]);
+    ps.fixed[i] = static_cast<std::uint8_t>(fixed[i]);
+  }
+  return ps;
+}
+
+}  // namespace
+
+void writeResultFile(const std::string& path, const ResultFile& result) {
+  if (!result.particles.consistent()) {
+    throw InputError("particles: arrays of different lengths cannot be written to " + path);
+  }
+  hdf5::QuietErrors quiet;
+  AtomicFileWrite atomic(path);
+  {
+    hdf5::Handle file = hdf5::createFile(atomic.tempPath());
+    hdf5::writeStringAttribute(file.get(), "format", kResultFormat);
+    hdf5::writeStringAttribute(file.get(), "program_version", kVersion);
+    hdf5::writeStringAttribute(file.get(), "units", kUnits);
+    hdf5::writeStringAttribute(file.get(), "stage", result.stage);
+    hdf5::writeStringAttribute(file.get(), "scene_json", result.scene_json);
+    if (result.gsd) writeGsd(file.get(), *result.gsd);
+    writeParticles(file.get(), result.particles);
+    if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
+      throw Error("HDF5: flushing " + path + " failed");
+  }
+  atomic.commit();
+}
+
+ResultFile readResultFile(const std::string& path) {
+  hdf5::QuietErrors quiet;
+  hdf5::Handle file = hdf5::openFile(path);
+  const std::string format = hdf5::readStringAttribute(file.get(), "format", path);
+  if (format != kResultFormat) {
+    throw InputError::field(path + " format", "\"" + format + "\"",
+                            std::string("this version reads \"") + kResultFormat + "\"");
+  }
+  ResultFile result;
+  result.program_version = hdf5::readStringAttribute(file.get(), "program_version", path);
+  result.stage = hdf5::readStringAttribute(file.get(), "stage", path);
+  result.scene_json = hdf5::readStringAttribute(file.get(), "scene_json", path);
+  if (hdf5::exists(file.get(), "gsd")) result.gsd = readGsd(file.get(), path);
+  result.particles = readParticles(file.get(), path);
+  return result;
+}
+
+}  // namespace soilfabric

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// SoilFabric result files (HDF5): one file per stage output, self-describing. Layout in
+/// docs/file-formats.md. Writes are atomic (temporary file renamed on success); reads
+/// reject a wrong, corrupt or truncated file with an InputError naming what is wrong.
+
+#include <optional>
+#include <string>
+
+#include "gsd/gsd_report.hpp"
+#include "model/particle_set.hpp"
+
+namespace soilfabric {
+
+/// Format tag of result files this version writes and reads.
+inline constexpr const char* kResultFormat = "soilfabric-result/1";
+
+/// The content of one result file.
+struct ResultFile {
+  std::string stage;             ///< Which stage wrote it: "particle-list", "packing", ...
+  std::string scene_json;        ///< The complete scene (all defaults) the result came from.
+  std::string program_version;   ///< SoilFabric version that wrote it (set on write).
+  std::optional<GsdReport> gsd;  ///< Grading curve, sizes and interval table.
+  ParticleSet particles;         ///< Particle state; empty before packing.
+};
+
+/// Writes `result` to `path` atomically. Throws Error on I/O failure (any previous file at
+/// `path` stays intact) and InputError if the particle arrays are inconsistent.
+void writeResultFile(const std::string& path, const ResultFile& result);
+
+/// Reads a result file. Throws InputError if the file is missing, not HDF5, of another
+/// format, cut short or internally inconsistent.
+ResultFile readResultFile(const std::string& path);
+
+}  // namespace soilfabric

@@ -1,0 +1,141 @@
+#pragma once
+/// \file
+/// The scene: everything one study needs, as read from a scene file
+/// (shared/design/interfaces.md, docs/scene-file.md). SI units throughout; grading-curve
+/// diameters are the one exception, given in mm as sieve data usually is.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/container.hpp"
+#include "gsd/grading_curve.hpp"
+
+namespace soilfabric {
+
+/// Scene file format tag this version reads and writes.
+inline constexpr const char* kSceneFormat = "soilfabric-scene/1";
+
+using Triple = std::array<double, 3>;
+
+/// "gsd": the grading curve and how finely to split it.
+struct GsdSection {
+  std::vector<GradingPoint> points;  ///< Diameter in m (mm in the file), percent 0..100.
+  int intervals = 20;                ///< Number of equal-mass intervals (-).
+  bool operator==(const GsdSection&) const = default;
+};
+
+enum class Arrangement { LayerWise, Discrete };
+enum class PackingFill { Complete, Original };
+
+/// "specimen": the container and what fills it.
+struct SpecimenSection {
+  Container container = Container::box(Vec3(0.02, 0.02, 0.02));
+  double porosity = 0.35;   ///< Target porosity n (-).
+  double density = 2650.0;  ///< Grain density rho_s (kg/m^3).
+  Arrangement arrangement = Arrangement::LayerWise;
+  PackingFill fill = PackingFill::Complete;
+  std::uint64_t seed = 1;  ///< Random seed of the packing.
+  bool operator==(const SpecimenSection&) const = default;
+};
+
+/// One explicit particle of "particles".
+struct ParticleSpec {
+  Triple x{0, 0, 0};        ///< Centre (m).
+  double radius = 0.001;    ///< Radius (m).
+  double density = 2650.0;  ///< Density (kg/m^3).
+  Triple v{0, 0, 0};        ///< Velocity (m/s).
+  Triple w{0, 0, 0};        ///< Angular velocity (rad/s).
+  bool fixed = false;       ///< Fixed particles never move.
+  bool operator==(const ParticleSpec&) const = default;
+};
+
+/// One plane wall of "walls": particles live on the side the normal points to.
+struct WallSpec {
+  Triple point{0, 0, 0};   ///< A point on the plane (m).
+  Triple normal{0, 0, 1};  ///< Unit normal (-), normalised on reading.
+  Triple v{0, 0, 0};       ///< Velocity of the wall (m/s).
+  bool operator==(const WallSpec&) const = default;
+};
+
+/// Contact parameters for particle-wall contacts; unset members take the particle value.
+struct WallContactSection {
+  std::optional<double> kn, kt, gn, gt, mu, restitution;
+  bool operator==(const WallContactSection&) const = default;
+};
+
+/// "contact": the linear contact law of the method.
+struct ContactSection {
+  double kn = 2.0e7;                  ///< Normal stiffness (N/m).
+  double kt = 2.0e7;                  ///< Tangential stiffness (N/m).
+  double gn = 1.6e4;                  ///< Normal viscous damping per effective mass (1/s).
+  double gt = 0.8e4;                  ///< Tangential viscous damping per effective mass (1/s).
+  std::optional<double> restitution;  ///< Replaces gn pair by pair when set (-).
+  bool tension = false;               ///< Whether the damped normal force may pull.
+  double mu = 0.5;                    ///< Coulomb friction coefficient (-).
+  double beta = 0.12;                 ///< Rolling stiffness factor, Kr = beta Kt (-).
+  double eta = 1.0;                   ///< Rolling moment cap factor, eta mu |Fn| R (-).
+  WallContactSection wall;
+  bool operator==(const ContactSection&) const = default;
+};
+
+/// "time": step, duration and output cadence.
+struct TimeSection {
+  std::optional<double> dt;           ///< Time step (s); nullopt is "auto".
+  double dt_safety = 0.1;             ///< Auto step as a fraction of sqrt(m_min / k_max) (-).
+  double t_end = 0.012;               ///< Duration (s); ignored when steps is set.
+  std::optional<std::int64_t> steps;  ///< Duration as a number of steps instead of t_end.
+  double output_every = 3.2e-4;       ///< Interval between stored frames (s).
+  bool dt_check_warn = false;         ///< false: a step above the stable limit is an error.
+  bool operator==(const TimeSection&) const = default;
+};
+
+enum class PistonMode { Stress, Velocity };
+
+/// "oedometer": how the piston loads the specimen.
+struct OedometerSection {
+  PistonMode mode = PistonMode::Stress;
+  double stress = 1.0e5;           ///< Target vertical stress (Pa).
+  std::optional<double> velocity;  ///< Piston speed (m/s, > 0 compresses).
+  bool operator==(const OedometerSection&) const = default;
+};
+
+/// "stop": when a run has settled.
+struct StopSection {
+  double kinetic_energy = 1.0e-7;  ///< Kinetic energy below which the run stops (J).
+  bool operator==(const StopSection&) const = default;
+};
+
+/// "fabric": the primary-fabric criterion.
+struct FabricSection {
+  int min_contacts = 4;                      ///< Load-carrying contacts for PF (-).
+  double force_threshold = 1e-12;            ///< Absolute normal-force threshold (N).
+  std::optional<double> relative_threshold;  ///< Threshold as a multiple of the mean (-).
+  bool operator==(const FabricSection&) const = default;
+};
+
+/// The grading curve of the default scene (0.6-3 mm sand, 20 intervals).
+GsdSection defaultGsd();
+
+/// A whole scene. Default-constructed, it is the documented default scene.
+struct Scene {
+  GsdSection gsd = defaultGsd();  ///< Used when the scene generates particles (pack).
+  SpecimenSection specimen;
+  std::vector<ParticleSpec> particles;
+  std::optional<std::vector<WallSpec>> walls;
+  ContactSection contact;
+  Triple gravity{0, 0, 0};  ///< Gravitational acceleration (m/s^2).
+  TimeSection time;
+  std::optional<OedometerSection> oedometer;
+  StopSection stop;
+  FabricSection fabric;
+  bool operator==(const Scene&) const = default;
+};
+
+const char* arrangementName(Arrangement a);  ///< "layer-wise" or "discrete".
+const char* fillName(PackingFill f);         ///< "complete" or "original".
+const char* pistonModeName(PistonMode m);    ///< "stress" or "velocity".
+
+}  // namespace soilfabric

@@ -1,0 +1,38 @@
+# Qt Test suites, one executable per topic, registered with CTest and labelled
+# (unit, validation, regression, render, ui, slow). See docs/TESTING.md.
+
+# soilfabric_add_qtest(NAME SOURCES ... LIBS ... LABELS ... [ENVIRONMENT ...])
+function(soilfabric_add_qtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS} soilfabric_warnings)
+  target_compile_definitions(${name} PRIVATE
+    SOILFABRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SOILFABRIC_CLI_PATH="$<TARGET_FILE:soilfabric-cli>")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
+    ENVIRONMENT "${T_ENVIRONMENT}")
+endfunction()
+
+soilfabric_add_qtest(test_grading_curve SOURCES core/test_grading_curve.cpp
+  LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_particle_list SOURCES core/test_particle_list.cpp
+  LIBS soilfabric_core LABELS unit validation)
+soilfabric_add_qtest(test_presets SOURCES core/test_presets.cpp
+  LIBS soilfabric_core LABELS regression)
+soilfabric_add_qtest(test_scene_reader SOURCES core/test_scene_reader.cpp
+  LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_result_file SOURCES core/test_result_file.cpp
+  LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_cli SOURCES app/test_cli.cpp
+  LIBS soilfabric_core LABELS unit regression)
+add_dependencies(test_cli soilfabric-cli)
+soilfabric_add_qtest(test_render_info SOURCES render/test_render_info.cpp
+  LIBS soilfabric_render LABELS render)
+
+if(SOILFABRIC_BUILD_GUI)
+  soilfabric_add_qtest(test_main_window SOURCES ui/test_main_window.cpp
+    LIBS soilfabric_ui LABELS ui)
+endif()

@@ -1,0 +1,215 @@
+// soilfabric-cli as scripts use it: exit codes, messages naming the field, outputs.
+#include <QtTest>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include "io/result_file.hpp"
+
+namespace {
+
+struct CliResult {
+  int exit_code = -1;
+  QString out, err;
+};
+
+CliResult runCli(const QStringList& args) {
+  QProcess p;
+  p.start(SOILFABRIC_CLI_PATH, args);
+  if (!p.waitForFinished(120000)) {
+    p.kill();
+    p.waitForFinished();
+    return {};
+  }
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+          QString::fromUtf8(p.readAllStandardOutput()),
+          QString::fromUtf8(p.readAllStandardError())};
+}
+
+QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& content) {
+  const QString path = dir.filePath(name);
+  QFile f(path);
+  f.open(QIODevice::WriteOnly);
+  f.write(content);
+  return path;
+}
+
+}  // namespace
+
+class TestCli : public QObject {
+  Q_OBJECT
+ private slots:
+  void badSceneExitsWithCode2AndNamesTheField_data() {
+    QTest::addColumn<QByteArray>("scene");
+    QTest::addColumn<QString>("field");
+    QTest::newRow("syntax error") << QByteArray("{\"gsd\": [1,}") << "line 1";
+    QTest::newRow("not an object") << QByteArray("[1, 2]") << "scene";
+    QTest::newRow("unknown top-level key") << QByteArray(R"({"gravty": [0,0,0]})") << "gravty";
+    QTest::newRow("unknown nested key")
+        << QByteArray(R"({"specimen": {"porosty": 0.3}})") << "specimen.porosty";
+    QTest::newRow("wrong format tag")
+        << QByteArray(R"({"format": "soilfabric-scene/9"})") << "format";
+    QTest::newRow("GSD not monotonic")
+        << QByteArray(R"({"gsd": {"points_mm_percent": [[0.5, 0], [1, 60], [2, 40], [3, 100]]}})")
+        << "gsd.points_mm_percent[2]";
+    QTest::newRow("GSD one point")
+        << QByteArray(R"({"gsd": {"points_mm_percent": [[1, 100]]}})") << "gsd.points_mm_percent";
+    QTest::newRow("GSD empty") << QByteArray(R"({"gsd": {"points_mm_percent": []}})")
+                               << "gsd.points_mm_percent";
+    QTest::newRow("GSD not reaching 100")
+        << QByteArray(R"({"gsd": {"points_mm_percent": [[0.5, 0], [2, 90]]}})")
+        << "gsd.points_mm_percent[1]";
+    QTest::newRow("GSD negative size")
+        << QByteArray(R"({"gsd": {"points_mm_percent": [[-0.5, 0], [2, 100]]}})")
+        << "gsd.points_mm_percent[0]";
+    QTest::newRow("GSD point not a pair")
+        << QByteArray(R"({"gsd": {"points_mm_percent": [[0.5, 0, 1], [2, 100]]}})")
+        << "gsd.points_mm_percent[0]";
+    QTest::newRow("intervals zero")
+        << QByteArray(R"({"gsd": {"intervals": 0}})") << "gsd.intervals";
+    QTest::newRow("intervals fractional")
+        << QByteArray(R"({"gsd": {"intervals": 2.5}})") << "gsd.intervals";
+    QTest::newRow("porosity 1") << QByteArray(R"({"specimen": {"porosity": 1.0}})")
+                                << "specimen.porosity";
+    QTest::newRow("porosity string")
+        << QByteArray(R"({"specimen": {"porosity": "0.35"}})") << "specimen.porosity";
+    QTest::newRow("negative density")
+        << QByteArray(R"({"specimen": {"density": -2650}})") << "specimen.density";
+    QTest::newRow("arrangement unknown")
+        << QByteArray(R"({"specimen": {"arrangement": "random"}})") << "specimen.arrangement";
+    QTest::newRow("fill unknown") << QByteArray(R"({"specimen": {"fill": "dense"}})")
+                                  << "specimen.fill";
+    QTest::newRow("box two edges")
+        << QByteArray(R"({"specimen": {"container": {"box": [0.02, 0.02]}}})")
+        << "specimen.container.box";
+    QTest::newRow("box zero edge")
+        << QByteArray(R"({"specimen": {"container": {"box": [0.02, 0, 0.02]}}})")
+        << "specimen.container.box[1]";
+    QTest::newRow("box and cylinder")
+        << QByteArray(
+               R"({"specimen": {"container": {"box": [1,1,1], "cylinder": {"diameter": 1, "height": 1}}}})")
+        << "specimen.container";
+    QTest::newRow("container smaller than grain")
+        << QByteArray(R"({"specimen": {"container": {"box": [0.001, 0.02, 0.02]}}})")
+        << "specimen.container";
+    QTest::newRow("container far too big (units)")
+        << QByteArray(R"({"specimen": {"container": {"box": [20, 20, 20]}}})")
+        << "specimen.container";
+    QTest::newRow("negative seed")
+        << QByteArray(R"({"specimen": {"seed": -1}})") << "specimen.seed";
+    QTest::newRow("kn zero") << QByteArray(R"({"contact": {"kn": 0}})") << "contact.kn";
+    QTest::newRow("restitution above 1")
+        << QByteArray(R"({"contact": {"restitution": 1.5}})") << "contact.restitution";
+    QTest::newRow("tension not boolean")
+        << QByteArray(R"({"contact": {"tension": "no"}})") << "contact.tension";
+    QTest::newRow("negative friction")
+        << QByteArray(R"({"contact": {"mu": -0.1}})") << "contact.mu";
+    QTest::newRow("wall key unknown")
+        << QByteArray(R"({"contact": {"wall": {"stiffness": 1}}})") << "contact.wall.stiffness";
+    QTest::newRow("gravity wrong length") << QByteArray(R"({"gravity": [0, -9.81]})") << "gravity";
+    QTest::newRow("dt negative") << QByteArray(R"({"time": {"dt": -1e-6}})") << "time.dt";
+    QTest::newRow("dt word") << QByteArray(R"({"time": {"dt": "fast"}})") << "time.dt";
+    QTest::newRow("t_end and steps")
+        << QByteArray(R"({"time": {"t_end": 0.01, "steps": 10}})") << "time.steps";
+    QTest::newRow("dt_check unknown")
+        << QByteArray(R"({"time": {"dt_check": "ignore"}})") << "time.dt_check";
+    QTest::newRow("velocity mode without speed")
+        << QByteArray(R"({"oedometer": {"mode": "velocity"}})") << "oedometer.velocity";
+    QTest::newRow("negative stress")
+        << QByteArray(R"({"oedometer": {"stress": -1e5}})") << "oedometer.stress";
+    QTest::newRow("negative stop energy")
+        << QByteArray(R"({"stop": {"kinetic_energy": -1}})") << "stop.kinetic_energy";
+    QTest::newRow("min_contacts zero")
+        << QByteArray(R"({"fabric": {"min_contacts": 0}})") << "fabric.min_contacts";
+    QTest::newRow("particle radius zero")
+        << QByteArray(R"({"particles": [{"radius": 0}]})") << "particles[0].radius";
+    QTest::newRow("wall zero normal")
+        << QByteArray(R"({"walls": [{"normal": [0, 0, 0]}]})") << "walls[0].normal";
+    QTest::newRow("huge number") << QByteArray(R"({"contact": {"kn": 1e999}})") << "contact.kn";
+  }
+  void badSceneExitsWithCode2AndNamesTheField() {
+    QFETCH(QByteArray, scene);
+    QFETCH(QString, field);
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, "scene.json", scene);
+    for (const QString& command : {QString("gsd"), QString("run")}) {
+      QStringList args = {command, path};
+      if (command == "run") args << "--out" << dir.filePath("out");
+      const CliResult r = runCli(args);
+      QVERIFY2(
+          r.exit_code == 2,
+          qPrintable(QString("%1: exit %2, stderr: %3").arg(command).arg(r.exit_code).arg(r.err)));
+      // One clear error line (progress lines may come before it), naming the field.
+      const QStringList errors = r.err.split('\n').filter("error:");
+      QCOMPARE(errors.size(), 1);
+      QVERIFY2(errors.front().contains(field), qPrintable(r.err));
+      QVERIFY(!QFile::exists(dir.filePath("out/particle-list.h5")));
+    }
+  }
+
+  void missingSceneFileAndUnknownOptionAreBadInput() {
+    QCOMPARE(runCli({"gsd", "/no/such/scene.json"}).exit_code, 2);
+    const CliResult unknown = runCli({"gsd", "--frobnicate"});
+    QCOMPARE(unknown.exit_code, 2);
+    QVERIFY(unknown.err.contains("--frobnicate"));
+    QCOMPARE(runCli({"nonsense"}).exit_code, 2);
+  }
+
+  void helpAndVersion() {
+    for (const QString& c : {QString("gsd"), QString("run")}) {
+      const CliResult r = runCli({c, "--help"});
+      QCOMPARE(r.exit_code, 0);
+      QVERIFY(r.out.contains("usage: soilfabric-cli " + c));
+    }
+    const CliResult v = runCli({"--version"});
+    QCOMPARE(v.exit_code, 0);
+    QVERIFY(v.out.startsWith("soilfabric-cli "));
+  }
+
+  void gsdJsonFollowsTheInterface() {
+    const CliResult r =
+        runCli({"gsd", SOILFABRIC_SOURCE_DIR "/resources/scenes/wg-cu3.5.json", "--json"});
+    QCOMPARE(r.exit_code, 0);
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    for (const char* key : {"d10", "d30", "d60", "cu", "cc", "class", "particles", "intervals"}) {
+      QVERIFY2(o.contains(key), key);
+    }
+    QCOMPARE(o["class"].toString(), QString("WG"));
+    QVERIFY(std::abs(o["cu"].toDouble() - 3.5) < 0.07);
+    const QJsonArray intervals = o["intervals"].toArray();
+    QCOMPARE(intervals.size(), 20);
+    qint64 total = 0;
+    for (const auto& v : intervals) {
+      const QJsonObject i = v.toObject();
+      QVERIFY(i["d_begin"].toDouble() < i["d_end"].toDouble());
+      QVERIFY(i["d"].toDouble() < 0.01);  // metres, not mm
+      total += i["count"].toInteger();
+    }
+    QCOMPARE(total, o["particles"].toInteger());
+    QCOMPARE(intervals[0].toObject()["index"].toInt(), 0);
+    QVERIFY(intervals[0].toObject()["d"].toDouble() > intervals[19].toObject()["d"].toDouble());
+  }
+
+  void runWritesItsResultsForTheDefaultScene() {
+    QTemporaryDir dir;
+    const CliResult r = runCli({"run", "--out", dir.path()});
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    for (const char* f : {"scene.json", "gsd.json", "intervals.csv", "particle-list.h5"}) {
+      QVERIFY2(QFile::exists(dir.filePath(f)), f);
+    }
+    const soilfabric::ResultFile result =
+        soilfabric::readResultFile(dir.filePath("particle-list.h5").toStdString());
+    QVERIFY(result.gsd.has_value());
+    QVERIFY(result.gsd->list.total_count > 0);
+    QVERIFY(QString::fromStdString(result.scene_json).contains("soilfabric-scene/1"));
+    // The written scene is complete and reads back as a scene.
+    const CliResult again = runCli({"gsd", dir.filePath("scene.json")});
+    QCOMPARE(again.exit_code, 0);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

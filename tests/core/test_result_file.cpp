@@ -1,0 +1,186 @@
+// HDF5 result files: exact round trip, rejection of wrong, corrupt and truncated files,
+// atomic replacement; CSV export.
+#include <QtTest>
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <random>
+
+#include "common/error.hpp"
+#include "io/csv_export.hpp"
+#include "io/result_file.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_writer.hpp"
+
+using namespace soilfabric;
+
+namespace {
+
+ResultFile sampleResult(std::size_t n) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  ResultFile r;
+  r.stage = "packing";
+  r.scene_json = dumpScene(Scene{});
+  r.gsd = makeGsdReport(Scene{}.gsd, Scene{}.specimen);
+  for (std::size_t i = 0; i < n; ++i) {
+    r.particles.add(Vec3(u(rng), u(rng), u(rng)), 1e-3 + 1e-4 * u(rng), 2650.0,
+                    static_cast<std::int32_t>(i % 20));
+    r.particles.velocity.back() = Vec3(u(rng), u(rng), u(rng));
+    r.particles.angular_velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 1e3;
+    r.particles.fabric.back() = static_cast<FabricClass>(static_cast<int>(i % 3) - 1);
+    r.particles.fixed.back() = i % 5 == 0;
+  }
+  return r;
+}
+
+QString readError(const QString& path) {
+  try {
+    readResultFile(path.toStdString());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+class TestResultFile : public QObject {
+  Q_OBJECT
+ private slots:
+  void roundTripIsExact() {
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("a.h5").toStdString();
+    const ResultFile written = sampleResult(1000);
+    writeResultFile(path, written);
+    const ResultFile back = readResultFile(path);
+    QVERIFY(back.particles == written.particles);  // bitwise, every array
+    QCOMPARE(back.stage, written.stage);
+    QCOMPARE(back.scene_json, written.scene_json);
+    QCOMPARE(QString::fromStdString(back.program_version).isEmpty(), false);
+    QVERIFY(back.gsd.has_value());
+    QVERIFY(back.gsd->curve.points() == written.gsd->curve.points());
+    QCOMPARE(back.gsd->cu, written.gsd->cu);
+    QCOMPARE(back.gsd->list.total_count, written.gsd->list.total_count);
+    for (std::size_t i = 0; i < written.gsd->list.intervals.size(); ++i) {
+      const IntervalCount& a = written.gsd->list.intervals[i];
+      const IntervalCount& b = back.gsd->list.intervals[i];
+      QCOMPARE(b.count, a.count);
+      QCOMPARE(b.mass_realised, a.mass_realised);
+      QCOMPARE(b.interval.d_begin, a.interval.d_begin);
+      QCOMPARE(b.interval.d, a.interval.d);
+    }
+  }
+
+  void sameContentGivesSameBytes() {
+    QTemporaryDir dir;
+    writeResultFile(dir.filePath("a.h5").toStdString(), sampleResult(200));
+    writeResultFile(dir.filePath("b.h5").toStdString(), sampleResult(200));
+    QFile a(dir.filePath("a.h5")), b(dir.filePath("b.h5"));
+    QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    QVERIFY(a.readAll() == b.readAll());
+  }
+
+  void emptySetRoundTrips() {
+    QTemporaryDir dir;
+    ResultFile r;
+    r.stage = "particle-list";
+    writeResultFile(dir.filePath("e.h5").toStdString(), r);
+    const ResultFile back = readResultFile(dir.filePath("e.h5").toStdString());
+    QVERIFY(back.particles.empty());
+    QVERIFY(!back.gsd.has_value());
+  }
+
+  void truncatedFileIsRejectedAtEveryLength() {
+    QTemporaryDir dir;
+    const QString full = dir.filePath("full.h5");
+    writeResultFile(full.toStdString(), sampleResult(500));
+    QFile f(full);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    for (double keep : {0.0, 0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99}) {
+      const QString cut = dir.filePath(QString("cut-%1.h5").arg(keep));
+      QFile out(cut);
+      QVERIFY(out.open(QIODevice::WriteOnly));
+      out.write(bytes.left(static_cast<qsizetype>(keep * bytes.size())));
+      out.close();
+      const QString message = readError(cut);
+      QVERIFY2(!message.isEmpty(), qPrintable(QString("accepted a file cut to %1").arg(keep)));
+      QVERIFY2(message.contains("cut-"), qPrintable(message));  // names the file
+    }
+  }
+
+  void corruptedBytesAreRejectedOrReadConsistently() {
+    QTemporaryDir dir;
+    const QString full = dir.filePath("full.h5");
+    const ResultFile written = sampleResult(300);
+    writeResultFile(full.toStdString(), written);
+    QFile f(full);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    std::mt19937 rng(3);
+    for (int trial = 0; trial < 40; ++trial) {
+      QByteArray damaged = bytes;
+      const qsizetype at = static_cast<qsizetype>(rng() % static_cast<unsigned>(bytes.size() - 64));
+      for (int k = 0; k < 64; ++k) damaged[at + k] = static_cast<char>(rng());
+      const QString path = dir.filePath(QString("bad-%1.h5").arg(trial));
+      QFile out(path);
+      QVERIFY(out.open(QIODevice::WriteOnly));
+      out.write(damaged);
+      out.close();
+      // Either a clean InputError, or (damage in unused or raw data bytes) a result that
+      // passes every consistency check. Never a crash.
+      try {
+        const ResultFile r = readResultFile(path.toStdString());
+        QVERIFY(r.particles.consistent());
+      } catch (const InputError&) {
+      }
+    }
+  }
+
+  void notHdf5AndWrongFormatAreRejected() {
+    QTemporaryDir dir;
+    const QString text = dir.filePath("text.h5");
+    QFile t(text);
+    QVERIFY(t.open(QIODevice::WriteOnly));
+    t.write("this is not HDF5\n");
+    t.close();
+    QVERIFY(readError(text).contains("not a readable HDF5 file"));
+    QVERIFY(readError(dir.filePath("missing.h5")).contains("missing.h5"));
+  }
+
+  void failedWriteKeepsThePreviousFile() {
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("keep.h5").toStdString();
+    writeResultFile(path, sampleResult(10));
+    ResultFile broken = sampleResult(10);
+    broken.particles.radius.pop_back();  // inconsistent arrays
+    QVERIFY_THROWS_EXCEPTION(InputError, writeResultFile(path, broken));
+    QCOMPARE(readResultFile(path).particles.size(), std::size_t{10});
+    QVERIFY_THROWS_EXCEPTION(
+        Error, writeResultFile(dir.filePath("no/such/dir/x.h5").toStdString(), sampleResult(1)));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"keep.h5"});  // no temp left
+  }
+
+  void particlesCsvHasTheInterfaceHeaderAndRoundTripNumbers() {
+    QTemporaryDir dir;
+    const ResultFile r = sampleResult(5);
+    const QString path = dir.filePath("particles.csv");
+    writeParticlesCsv(path.toStdString(), r.particles);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QStringList lines = QString(f.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 6);
+    QCOMPARE(lines[0], QString("id,x,y,z,radius,vx,vy,vz,wx,wy,wz,interval,fabric"));
+    const QStringList row = lines[2].split(',');
+    QCOMPARE(row.size(), 13);
+    QCOMPARE(row[0], QString("1"));
+    QCOMPARE(row[1].toDouble(), r.particles.position[1].x());  // exact round trip
+    QCOMPARE(row[4].toDouble(), r.particles.radius[1]);
+    QCOMPARE(row[12], QString(fabricClassName(r.particles.fabric[1])));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestResultFile)
+#include "test_result_file.moc"
