@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SOILFABRIC_BUILD_GUI "Build the Qt 6 desktop application and its tests" ON)
 option(SOILFABRIC_BUILD_TESTS "Build the test suite" ON)
+option(SOILFABRIC_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(SOILFABRIC_WERROR "Treat compiler warnings as errors" OFF)
 
 # One place for the warning set; every target links it.
@@ -39,6 +40,9 @@ if(SOILFABRIC_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+if(SOILFABRIC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(SOILFABRIC_BUILD_TESTS)
   enable_testing()

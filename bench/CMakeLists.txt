@@ -1,0 +1,5 @@
+# Benchmarks: small harnesses with warm-up and medians; not tests. Figures and commands in
+# docs/benchmarks.md.
+add_executable(bench_particle_list bench_particle_list.cpp)
+target_link_libraries(bench_particle_list PRIVATE soilfabric_core soilfabric_warnings)
+target_compile_definitions(bench_particle_list PRIVATE SOILFABRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

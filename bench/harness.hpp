@@ -1,0 +1,41 @@
+#pragma once
+// A small benchmark harness: warm-up runs, then the median and spread of timed runs, and
+// the process's peak resident memory. Figures go to docs/benchmarks.md with the command.
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <vector>
+
+namespace soilfabric::bench {
+
+struct Timing {
+  double median_s = 0.0;
+  double min_s = 0.0;
+  double max_s = 0.0;
+};
+
+/// Runs `work` `warmup` times untimed, then `runs` times timed.
+inline Timing measure(const std::function<void()>& work, int warmup = 1, int runs = 5) {
+  for (int i = 0; i < warmup; ++i) work();
+  std::vector<double> seconds;
+  for (int i = 0; i < runs; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return {seconds[seconds.size() / 2], seconds.front(), seconds.back()};
+}
+
+/// Peak resident set size of this process so far (MiB).
+inline double peakMemoryMiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+}  // namespace soilfabric::bench
