@@ -4,6 +4,9 @@ add_library(soilfabric_cli_commands STATIC
   cli/commands.cpp
   cli/scene_source.cpp
   cli/command_gsd.cpp
+  cli/command_pack.cpp
+  cli/progress.cpp
+  cli/stages.cpp
   cli/command_run.cpp
 )
 target_include_directories(soilfabric_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -20,7 +20,14 @@ add_library(soilfabric_core STATIC
   io/result_file.cpp
   io/csv_export.cpp
   io/gsd_json.cpp
+  io/packing_json.cpp
   model/particle_set.cpp
+  packing/packing_measures.cpp
+  packing/packing_report.cpp
+  packing/sequential_packing.cpp
+  packing/sphere_grid.cpp
+  packing/tangent_sphere.cpp
+  packing/trilateration.cpp
   scene/scene.cpp
   scene/json_fields.cpp
   scene/scene_reader.cpp

@@ -11,6 +11,16 @@ const std::vector<Command>& commands() {
        "  SCENE    scene file (JSON); the built-in default scene when omitted\n"
        "  --json   print JSON (diameters in m, masses in kg) instead of a table\n",
        runGsdCommand},
+      {"pack", "particle list + sequential packing into a specimen file",
+       "usage: soilfabric-cli pack [SCENE] --out SPECIMEN.h5 [--csv DIR] [--json]\n"
+       "  Builds the particle list and packs it by sequential trilateration with the\n"
+       "  scene's specimen.arrangement (layer-wise | discrete) and specimen.fill\n"
+       "  (complete | original). Prints the packing figures (asked versus placed per\n"
+       "  interval, porosity and its profile, worst overlap, arrangement measures) and\n"
+       "  stores them in SPECIMEN.h5 (/packing).\n"
+       "  --csv DIR  also write DIR/particles.csv and DIR/intervals.csv\n"
+       "  --json     print the figures as JSON\n",
+       runPackCommand},
       {"run", "run every available stage of the pipeline and write the results",
        "usage: soilfabric-cli run [SCENE] [--out DIR]\n"
        "  Runs the pipeline on SCENE (the built-in default scene when omitted) and writes\n"

@@ -11,6 +11,7 @@ namespace soilfabric::cli {
 using Args = std::vector<std::string>;
 
 int runGsdCommand(const Args& args);
+int runPackCommand(const Args& args);
 int runRunCommand(const Args& args);
 
 /// One row of the subcommand table.

@@ -3,6 +3,7 @@
 /// The 3-vector used for positions (m), velocities (m/s) and the like.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace soilfabric {
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "common/error.hpp"
 #include "common/version.hpp"
 #include "io/atomic_file.hpp"
@@ -173,6 +175,29 @@ ParticleSet readParticles(hid_t file, const std::string& context) {
   return ps;
 }
 
+void writePackingReport(hid_t file, const std::string& report_json) {
+  hdf5::Handle group = hdf5::createGroup(file, "packing");
+  hdf5::writeStringAttribute(group.get(), "report_json", report_json);
+  // The figures people look up first, readable without a JSON parser (h5dump, ParaView).
+  const nlohmann::json report = nlohmann::json::parse(report_json);
+  for (const char* key : {"porosity", "core_porosity", "shell_porosity", "wall_layer_porosity",
+                          "placed_fraction_number", "placed_fraction_mass", "worst_overlap",
+                          "mean_abs_log_size_ratio", "size_distance_correlation"}) {
+    if (report.contains(key) && report[key].is_number()) {
+      hdf5::writeDoubleAttribute(group.get(), key, report[key].get<double>());
+    }
+  }
+}
+
+std::string readPackingReport(hid_t file, const std::string& context) {
+  hdf5::Handle group = hdf5::openGroup(file, "packing", context);
+  std::string text = hdf5::readStringAttribute(group.get(), "report_json", context + " /packing");
+  if (!nlohmann::json::accept(text)) {
+    throw InputError(context + " /packing: report_json is not valid JSON (file corrupt)");
+  }
+  return text;
+}
+
 }  // namespace
 
 void writeResultFile(const std::string& path, const ResultFile& result) {
@@ -190,6 +215,8 @@ void writeResultFile(const std::string& path, const ResultFile& result) {
     hdf5::writeStringAttribute(file.get(), "scene_json", result.scene_json);
     if (result.gsd) writeGsd(file.get(), *result.gsd);
     writeParticles(file.get(), result.particles);
+    if (!result.packing_report_json.empty())
+      writePackingReport(file.get(), result.packing_report_json);
     if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
       throw Error("HDF5: flushing " + path + " failed");
   }
@@ -210,6 +237,8 @@ ResultFile readResultFile(const std::string& path) {
   result.scene_json = hdf5::readStringAttribute(file.get(), "scene_json", path);
   if (hdf5::exists(file.get(), "gsd")) result.gsd = readGsd(file.get(), path);
   result.particles = readParticles(file.get(), path);
+  if (hdf5::exists(file.get(), "packing"))
+    result.packing_report_json = readPackingReport(file.get(), path);
   return result;
 }
 

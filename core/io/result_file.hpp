@@ -22,6 +22,9 @@ struct ResultFile {
   std::string program_version;   ///< SoilFabric version that wrote it (set on write).
   std::optional<GsdReport> gsd;  ///< Grading curve, sizes and interval table.
   ParticleSet particles;         ///< Particle state; empty before packing.
+  /// The packing report (io/packing_json.hpp) when the file holds a packed specimen;
+  /// empty otherwise. Stored as /packing, its main figures also as plain attributes.
+  std::string packing_report_json;
 };
 
 /// Writes `result` to `path` atomically. Throws Error on I/O failure (any previous file at

@@ -1,0 +1,42 @@
+#include "io/packing_json.hpp"
+
+namespace soilfabric {
+
+nlohmann::json packingReportToJson(const PackingReport& r) {
+  nlohmann::json intervals = nlohmann::json::array();
+  for (const IntervalPlacement& p : r.intervals) {
+    intervals.push_back({{"index", p.index},
+                         {"d", p.d},
+                         {"asked", p.asked},
+                         {"placed", p.placed},
+                         {"mass_asked", p.mass_asked},
+                         {"mass_placed", p.mass_placed}});
+  }
+  nlohmann::json profile = nlohmann::json::array();
+  for (const PorosityShell& s : r.measures.profile) {
+    profile.push_back({{"u_from", s.u_from}, {"u_to", s.u_to}, {"porosity", s.porosity}});
+  }
+  const PackingMeasures& m = r.measures;
+  return {{"arrangement", arrangementName(r.arrangement)},
+          {"fill", fillName(r.fill)},
+          {"seed", r.seed},
+          {"asked", r.asked},
+          {"placed", r.placed},
+          {"placed_fraction_number", r.placedFractionNumber()},
+          {"placed_fraction_mass", r.placedFractionMass()},
+          {"porosity", m.porosity},
+          {"core_porosity", m.core_porosity},
+          {"shell_porosity", m.shell_porosity},
+          {"wall_layer_porosity", m.wall_layer_porosity},
+          {"porosity_profile", profile},
+          {"worst_overlap", m.worst_overlap},
+          {"worst_overlap_relative", m.worst_overlap_relative},
+          {"touching_pairs", m.touching_pairs},
+          {"mean_coordination", m.mean_coordination},
+          {"mean_abs_log_size_ratio", m.mean_abs_log_size_ratio},
+          {"size_distance_correlation", m.size_distance_correlation},
+          {"intervals", intervals},
+          {"unplaced", r.unplaced_reasons}};
+}
+
+}  // namespace soilfabric

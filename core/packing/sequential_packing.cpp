@@ -1,0 +1,534 @@
+#include "packing/sequential_packing.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <random>
+#include <unordered_set>
+
+#include <Eigen/Geometry>
+
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "packing/packing_measures.hpp"
+#include "packing/sphere_grid.hpp"
+#include "packing/tangent_sphere.hpp"
+#include "packing/trilateration.hpp"
+
+namespace soilfabric {
+
+namespace {
+
+constexpr std::int32_t kNone = -1;
+constexpr int kProgressEvery = 512;
+
+// An open face of the front: three mutually touching spheres with the fourth sphere of
+// their tetrahedron (the apex) on the closed side.
+struct Face {
+  std::array<std::int32_t, 3> v{};
+  std::int32_t apex = kNone;
+  double priority = 0.0;  // complete mode: normalised distance of the face from the centre
+};
+
+// A face by its three sphere ids, in either orientation.
+struct FaceKey {
+  std::array<std::int32_t, 3> v;
+  bool operator==(const FaceKey&) const = default;
+};
+
+FaceKey faceKey(std::array<std::int32_t, 3> v) {
+  std::sort(v.begin(), v.end());
+  return {v};
+}
+
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey& k) const {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (std::int32_t x : k.v) h = (h ^ static_cast<std::uint32_t>(x)) * 0x100000001B3ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+// Doubles from raw 64-bit draws, identical on every platform (std distributions are not).
+double unitDraw(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+Eigen::Matrix3d randomRotation(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  // Uniform random unit quaternion (Shoemake).
+  const double u1 = unitDraw(rng), u2 = unitDraw(rng), u3 = unitDraw(rng);
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const Eigen::Quaterniond q(
+      b * std::cos(2 * std::numbers::pi * u3), a * std::sin(2 * std::numbers::pi * u2),
+      a * std::cos(2 * std::numbers::pi * u2), b * std::sin(2 * std::numbers::pi * u3));
+  return q.normalized().toRotationMatrix();
+}
+
+// What stands in the way of a trial position.
+struct Check {
+  bool inside = true;
+  int blockers = 0;              // spheres overlapped (counting stops at 2)
+  std::int32_t blocker = kNone;  // the last one
+  int walls_crossed = 0;         // plane walls crossed; the curved side counts 2
+  std::int32_t wall = kNone;     // the crossed plane wall's obstacle id
+  bool ok() const { return inside && blockers == 0; }
+  // Exactly one thing in the way: a sphere, or a plane wall.
+  std::int32_t singleObstacle() const {
+    if (blockers == 1 && walls_crossed == 0) return blocker;
+    if (blockers == 0 && walls_crossed == 1) return wall;
+    return kNone;
+  }
+};
+
+class Packer {
+ public:
+  Packer(const ParticleList& list, const Container& container, double density,
+         const PackingOptions& options)
+      : list_(list),
+        container_(container),
+        density_(density),
+        options_(options),
+        grid_(-0.5 * container.extent(), 0.5 * container.extent(), smallestRadius(list),
+              largestRadius(list)) {
+    for (const IntervalCount& c : list.intervals) {
+      remaining_.push_back(c.count);
+      radius_.push_back(0.5 * c.interval.d);
+    }
+    total_ = list.total_count;
+    buildWalls();
+    result_.particles.position.reserve(static_cast<std::size_t>(total_));
+    result_.particles.radius.reserve(static_cast<std::size_t>(total_));
+  }
+
+  PackingResult run() {
+    placeSeed();
+    if (options_.fill == PackingFill::Original) {
+      runFifo();
+    } else {
+      runOrdered();
+    }
+    finish();
+    return std::move(result_);
+  }
+
+ private:
+  static double largestRadius(const ParticleList& l) {
+    for (const IntervalCount& c : l.intervals) {
+      if (c.count > 0) return 0.5 * c.interval.d;
+    }
+    return 1.0;
+  }
+  static double smallestRadius(const ParticleList& l) {
+    for (auto it = l.intervals.rbegin(); it != l.intervals.rend(); ++it) {
+      if (it->count > 0) return 0.5 * it->interval.d;
+    }
+    return 1.0;
+  }
+
+  // --- supply of unplaced particles, coarsest interval first ---
+  int largestRemaining(int from = 0) const {
+    for (int k = from; k < static_cast<int>(remaining_.size()); ++k) {
+      if (remaining_[static_cast<std::size_t>(k)] > 0) return k;
+    }
+    return kNone;
+  }
+
+  // --- geometry checks ---
+  const Vec3& centre(std::int32_t id) const {
+    return result_.particles.position[static_cast<std::size_t>(id)];
+  }
+  double radius(std::int32_t id) const {
+    return result_.particles.radius[static_cast<std::size_t>(id)];
+  }
+  Sphere sphere(std::int32_t id) const { return {centre(id), radius(id)}; }
+
+  // Face members are obstacle ids: >= 0 a placed sphere, < 0 container wall -1-w.
+  static bool isWall(std::int32_t id) { return id < 0; }
+  static int wallIndex(std::int32_t id) { return -1 - id; }
+  static std::int32_t wallId(int wall) { return -1 - wall; }
+
+  Obstacle obstacle(std::int32_t id) const {
+    if (!isWall(id)) return Obstacle::sphere(centre(id), radius(id));
+    const Wall& w = walls_[static_cast<std::size_t>(wallIndex(id))];
+    return Obstacle::plane(w.point, w.inward);
+  }
+
+  // The container's plane walls, and whether its curved side (a cylinder) exists.
+  struct Wall {
+    Vec3 point, inward;
+  };
+  void buildWalls() {
+    const Vec3 half = 0.5 * container_.extent();
+    const int axes_from = container_.shape() == Container::Shape::Box ? 0 : 2;
+    for (int axis = axes_from; axis < 3; ++axis) {
+      for (double sign : {-1.0, 1.0}) {
+        Vec3 point = Vec3::Zero(), inward = Vec3::Zero();
+        point[axis] = sign * half[axis];
+        inward[axis] = -sign;
+        walls_.push_back({point, inward});
+      }
+    }
+  }
+
+  Check check(const Vec3& p, double r) const {
+    Check c;
+    const double slack = options_.overlap_tolerance * r;
+    if (!container_.containsSphere(p, r, slack)) {
+      c.inside = false;
+      for (std::size_t w = 0; w < walls_.size(); ++w) {
+        if (walls_[w].inward.dot(p - walls_[w].point) < r - slack) {
+          ++c.walls_crossed;
+          c.wall = wallId(static_cast<int>(w));
+        }
+      }
+      // A cylinder's curved side is no plane: never repaired by a wall contact.
+      if (container_.shape() == Container::Shape::Cylinder &&
+          0.5 * container_.extent().x() - std::hypot(p.x(), p.y()) < r - slack) {
+        c.walls_crossed += 2;
+      }
+    }
+    grid_.forEachNear(p, r, [&](std::int32_t id) {
+      const double reach = r + radius(id);
+      const double allowed = options_.overlap_tolerance * std::min(r, radius(id));
+      const double d2 = (centre(id) - p).squaredNorm();
+      if (d2 < (reach - allowed) * (reach - allowed)) {
+        ++c.blockers;
+        c.blocker = id;
+        if (c.blockers > 1) return false;
+      }
+      return true;
+    });
+    return c;
+  }
+
+  // The centre of a sphere of radius r on `face`, on the side away from its apex.
+  bool candidate(const std::array<std::int32_t, 3>& v, std::int32_t apex, double r, Vec3& out,
+                 TrilaterationStatus& status) const {
+    std::array<Vec3, 2> solutions;
+    if (tangentCentres({obstacle(v[0]), obstacle(v[1]), obstacle(v[2])}, r, solutions) == 0) {
+      status = TrilaterationStatus::NoSolution;
+      return false;
+    }
+    status = TrilaterationStatus::TwoSolutions;
+    out = awayFrom(apex, solutions);
+    return true;
+  }
+
+  // Of two mirror solutions, the one on the far side from `apex` (sphere or wall).
+  Vec3 awayFrom(std::int32_t apex, const std::array<Vec3, 2>& s) const {
+    if (apex == kNone) return s[0];
+    if (isWall(apex)) {
+      const Wall& w = walls_[static_cast<std::size_t>(wallIndex(apex))];
+      return w.inward.dot(s[0] - s[1]) >= 0.0 ? s[0] : s[1];
+    }
+    return (s[0] - centre(apex)).squaredNorm() >= (s[1] - centre(apex)).squaredNorm() ? s[0] : s[1];
+  }
+
+  // --- placing ---
+  std::int32_t place(const Vec3& p, int interval) {
+    const auto id = static_cast<std::int32_t>(result_.particles.size());
+    result_.particles.add(p, radius_[static_cast<std::size_t>(interval)], density_, interval);
+    grid_.insert(id, p, radius_[static_cast<std::size_t>(interval)]);
+    --remaining_[static_cast<std::size_t>(interval)];
+    ++placed_;
+    if (placed_ % kProgressEvery == 0) {
+      if (options_.progress)
+        options_.progress(
+            static_cast<double>(placed_) / static_cast<double>(std::max<std::int64_t>(total_, 1)),
+            placed_);
+      if (options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed))
+        cancelled_ = true;
+    }
+    return id;
+  }
+
+  // A sphere placed on base face (a, b, c): that face closes, three new ones open.
+  void openFacesAround(std::int32_t n, const std::array<std::int32_t, 3>& base) {
+    closed_.insert(faceKey(base));
+    const auto [a, b, c] = base;
+    addFace({a, b, n}, c);
+    addFace({b, c, n}, a);
+    addFace({a, c, n}, b);
+  }
+
+  void addFace(const std::array<std::int32_t, 3>& v, std::int32_t apex) {
+    Face f{v, apex, 0.0};
+    if (options_.fill == PackingFill::Complete) {
+      Vec3 sum = Vec3::Zero();
+      int spheres = 0;
+      for (std::int32_t id : v) {
+        if (!isWall(id)) {
+          sum += centre(id);
+          ++spheres;
+        }
+      }
+      f.priority = normalisedDistance(container_, sum / spheres);
+    }
+    const auto index = static_cast<std::int32_t>(faces_.size());
+    faces_.push_back(f);
+    if (options_.fill == PackingFill::Original) {
+      fifo_.push_back(index);
+    } else {
+      heap_.push({f.priority, index});
+    }
+  }
+
+  void placeSeed() {
+    std::array<int, 4> k{};
+    std::array<double, 4> r{};
+    int count = 0;
+    for (; count < 4; ++count) {
+      k[static_cast<std::size_t>(count)] = largestRemaining();
+      if (k[static_cast<std::size_t>(count)] == kNone) break;
+      --remaining_[static_cast<std::size_t>(k[static_cast<std::size_t>(count)])];
+      r[static_cast<std::size_t>(count)] =
+          radius_[static_cast<std::size_t>(k[static_cast<std::size_t>(count)])];
+    }
+    for (int i = 0; i < count; ++i)
+      ++remaining_[static_cast<std::size_t>(k[static_cast<std::size_t>(i)])];
+    if (count == 0) return;
+    // Build the seed in a local frame: a touching chain, triangle, tetrahedron.
+    std::array<Vec3, 4> p{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    if (count > 1) p[1] = Vec3(r[0] + r[1], 0, 0);
+    if (count > 2) {
+      const double a = r[0] + r[2], b = r[1] + r[2], d = r[0] + r[1];
+      const double x = (a * a - b * b + d * d) / (2 * d);
+      p[2] = Vec3(x, std::sqrt(std::max(a * a - x * x, 0.0)), 0);
+    }
+    if (count > 3)
+      p[3] = trilaterate({Sphere{p[0], r[0]}, Sphere{p[1], r[1]}, Sphere{p[2], r[2]}}, r[3]).above;
+    Vec3 mean = Vec3::Zero();
+    for (int i = 0; i < count; ++i) mean += p[static_cast<std::size_t>(i)];
+    mean /= count;
+    const Eigen::Matrix3d rotation = randomRotation(options_.seed);
+    for (int i = 0; i < count; ++i) {
+      const Vec3 q = rotation * (p[static_cast<std::size_t>(i)] - mean);
+      if (!container_.containsSphere(q, r[static_cast<std::size_t>(i)])) {
+        throw InputError::field("specimen.container", container_.describe(),
+                                "too small for the seed tetrahedron of the four largest grains "
+                                "(d " +
+                                    formatShort(2 * r[0]) + " m); enlarge it");
+      }
+      place(q, k[static_cast<std::size_t>(i)]);
+    }
+    if (count == 4) {
+      addFace({0, 1, 2}, 3);
+      addFace({0, 1, 3}, 2);
+      addFace({0, 2, 3}, 1);
+      addFace({1, 2, 3}, 0);
+    }
+  }
+
+  // The overlap rule: blocked by exactly one obstacle, re-place the new sphere to touch
+  // that obstacle and two members of the face (of the choices, the one nearest the
+  // first trial that is free). Layer-wise uses it with spheres (the published rule);
+  // complete mode also with plane walls, so spheres settle against the container.
+  bool tryNextToObstacle(const Face& f, std::int32_t blocker, int k, const Vec3& first_try) {
+    const double r = radius_[static_cast<std::size_t>(k)];
+    const std::array<std::array<int, 3>, 3> pairs = {{{0, 1, 2}, {1, 2, 0}, {0, 2, 1}}};
+    bool found = false;
+    Vec3 best = Vec3::Zero();
+    std::array<std::int32_t, 3> best_base{};
+    double best_distance = 0.0;
+    for (const auto& pr : pairs) {
+      const std::array<std::int32_t, 3> base = {f.v[static_cast<std::size_t>(pr[0])],
+                                                f.v[static_cast<std::size_t>(pr[1])], blocker};
+      if (isWall(base[0]) && isWall(base[1]) && isWall(base[2])) continue;
+      if (closed_.count(faceKey(base)) != 0) continue;  // that face is already interior
+      std::array<Vec3, 2> solutions;
+      if (tangentCentres({obstacle(base[0]), obstacle(base[1]), obstacle(base[2])}, r, solutions) ==
+          0)
+        continue;
+      for (const Vec3& p : solutions) {
+        const double distance = (p - first_try).squaredNorm();
+        if (found && distance >= best_distance) continue;
+        if (!check(p, r).ok()) continue;
+        found = true;
+        best = p;
+        best_distance = distance;
+        best_base = base;
+      }
+    }
+    if (!found) return false;
+    openFacesAround(place(best, k), best_base);
+    ++result_.placed_by_overlap_rule;
+    return true;
+  }
+
+  // Discrete fallback: finer intervals on the same face, then the face's constriction.
+  bool tryFiner(const Face& f, int from) {
+    for (int k = largestRemaining(from); k != kNone; k = largestRemaining(k + 1)) {
+      Vec3 p;
+      TrilaterationStatus status;
+      const double r = radius_[static_cast<std::size_t>(k)];
+      if (!candidate(f.v, f.apex, r, p, status)) {
+        // Finer spheres only fall through the gap more easily: go to the constriction.
+        break;
+      }
+      if (check(p, r).ok()) {
+        openFacesAround(place(p, k), f.v);
+        ++result_.placed_by_finer_fallback;
+        return true;
+      }
+    }
+    if (isWall(f.v[0]) || isWall(f.v[1]) || isWall(f.v[2])) return false;
+    const Sphere gap = constriction({sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])});
+    for (int k = largestRemaining(); k != kNone; k = largestRemaining(k + 1)) {
+      const double r = radius_[static_cast<std::size_t>(k)];
+      if (r > gap.radius) continue;
+      if (check(gap.centre, r).ok()) {
+        place(gap.centre, k);  // a plug in the gap: it touches the face from inside, no new faces
+        closed_.insert(faceKey(f.v));
+        ++result_.placed_in_constriction;
+        return true;
+      }
+      break;
+    }
+    return false;
+  }
+
+  // One trial of `f` with the largest unplaced size; true if a sphere was placed. On
+  // failure `smaller_may_fit` tells whether a finer size might still sit on the face.
+  bool tryFace(const Face& f, bool& smaller_may_fit) {
+    smaller_may_fit = false;
+    const int k = largestRemaining();
+    if (k == kNone) return false;
+    ++result_.faces_tried;
+    Vec3 p;
+    TrilaterationStatus status;
+    const double r = radius_[static_cast<std::size_t>(k)];
+    if (candidate(f.v, f.apex, r, p, status)) {
+      const Check c = check(p, r);
+      if (c.ok()) {
+        openFacesAround(place(p, k), f.v);
+        return true;
+      }
+      const bool complete = options_.fill == PackingFill::Complete;
+      const bool use_rule = complete || options_.arrangement == Arrangement::LayerWise;
+      const std::int32_t single = c.singleObstacle();
+      const bool rule_applies = complete ? single != kNone : (c.inside && c.blockers == 1);
+      if (use_rule && rule_applies && tryNextToObstacle(f, single, k, p)) return true;
+      if (options_.arrangement == Arrangement::LayerWise) {
+        smaller_may_fit = true;
+        return false;
+      }
+    }
+    if (options_.arrangement == Arrangement::Discrete) return tryFiner(f, k + 1);
+    return false;
+  }
+
+  bool stop() const { return cancelled_ || largestRemaining() == kNone; }
+
+  // The published rules: first in, first out; every face tried once.
+  void runFifo() {
+    while (!fifo_.empty() && !stop()) {
+      const Face f = faces_[static_cast<std::size_t>(fifo_.front())];
+      fifo_.pop_front();
+      if (closed_.count(faceKey(f.v)) != 0) continue;
+      bool smaller_may_fit = false;
+      tryFace(f, smaller_may_fit);
+    }
+  }
+
+  // Complete mode: the face nearest the centre first, so the specimen grows evenly; a face
+  // that is blocked for the current size waits until the sizes on offer are finer.
+  void runOrdered() {
+    std::vector<std::vector<std::int32_t>> waiting(remaining_.size());
+    // Faces that failed with an interval coarser than `offered` may try again.
+    const auto wake = [&](int offered) {
+      bool woke = false;
+      for (int k = 0; k < offered; ++k) {
+        for (std::int32_t w : waiting[static_cast<std::size_t>(k)]) {
+          heap_.push({faces_[static_cast<std::size_t>(w)].priority, w});
+          woke = true;
+        }
+        waiting[static_cast<std::size_t>(k)].clear();
+      }
+      return woke;
+    };
+    int offered = largestRemaining();
+    while (!stop()) {
+      if (heap_.empty() && !wake(offered)) break;
+      if (heap_.empty()) continue;
+      const std::int32_t index = heap_.top().second;
+      heap_.pop();
+      const Face f = faces_[static_cast<std::size_t>(index)];
+      if (closed_.count(faceKey(f.v)) != 0) continue;
+      bool smaller_may_fit = false;
+      if (!tryFace(f, smaller_may_fit) && smaller_may_fit) {
+        waiting[static_cast<std::size_t>(offered)].push_back(index);
+      }
+      const int now = largestRemaining();
+      if (now != offered && now != kNone) {
+        offered = now;
+        wake(offered);
+      }
+    }
+  }
+
+  void finish() {
+    result_.cancelled = cancelled_;
+    for (std::size_t k = 0; k < list_.intervals.size(); ++k) {
+      const IntervalCount& c = list_.intervals[k];
+      IntervalPlacement p;
+      p.index = c.interval.index;
+      p.d = c.interval.d;
+      p.asked = c.count;
+      p.placed = c.count - remaining_[k];
+      p.mass_asked = c.mass_realised;
+      p.mass_placed = static_cast<double>(p.placed) * c.particle_mass;
+      result_.intervals.push_back(p);
+      if (remaining_[k] > 0) {
+        const char* why =
+            cancelled_ ? "cancelled before they were reached"
+            : options_.fill == PackingFill::Original
+                ? "the once-per-face front closed before they were offered a face"
+                : "no open face takes a sphere of this size without overlap inside the container";
+        result_.unplaced_reasons.push_back("interval " + std::to_string(p.index) + " (d " +
+                                           formatShort(p.d * 1e3) +
+                                           " mm): " + std::to_string(remaining_[k]) + " of " +
+                                           std::to_string(c.count) + " not placed: " + why);
+      }
+    }
+    if (options_.progress)
+      options_.progress(
+          static_cast<double>(placed_) / static_cast<double>(std::max<std::int64_t>(total_, 1)),
+          placed_);
+  }
+
+  const ParticleList& list_;
+  Container container_;
+  double density_;
+  PackingOptions options_;
+  SphereGrid grid_;
+  std::vector<std::int64_t> remaining_;
+  std::vector<double> radius_;
+  std::int64_t total_ = 0;
+  std::int64_t placed_ = 0;
+  bool cancelled_ = false;
+  std::vector<Wall> walls_;
+  std::vector<Face> faces_;
+  std::unordered_set<FaceKey, FaceKeyHash> closed_;
+  std::deque<std::int32_t> fifo_;
+  std::priority_queue<std::pair<double, std::int32_t>, std::vector<std::pair<double, std::int32_t>>,
+                      std::greater<>>
+      heap_;
+  PackingResult result_;
+};
+
+}  // namespace
+
+PackingResult packSpecimen(const ParticleList& list, const Container& container, double density,
+                           const PackingOptions& options) {
+  if (list.total_count > std::numeric_limits<std::int32_t>::max() / 2) {
+    throw InputError::field("specimen.container", container.describe(),
+                            "the packing handles at most 1e9 particles");
+  }
+  Packer packer(list, container, density, options);
+  return packer.run();
+}
+
+}  // namespace soilfabric

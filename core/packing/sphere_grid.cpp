@@ -1,0 +1,61 @@
+#include "packing/sphere_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace soilfabric {
+
+namespace {
+// Cells per level are capped so a pathological scene cannot exhaust memory; beyond it the
+// level's cells simply grow (queries get slower, never wrong).
+constexpr double kMaxCellsPerLevel = 64.0 * 1024 * 1024;
+}  // namespace
+
+SphereGrid::SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double max_radius)
+    : lo_(lo), top_radius_(max_radius) {
+  const Vec3 size = (hi - lo).cwiseMax(Vec3::Constant(1e-300));
+  double level_radius = max_radius;
+  do {
+    Level level;
+    level.max_radius = level_radius;
+    level.cell = 2.0 * level_radius;
+    const double cells = (size / level.cell).array().ceil().prod();
+    if (cells > kMaxCellsPerLevel) level.cell *= std::cbrt(cells / kMaxCellsPerLevel);
+    level.nx = std::max(1, static_cast<int>(std::ceil(size.x() / level.cell)));
+    level.ny = std::max(1, static_cast<int>(std::ceil(size.y() / level.cell)));
+    level.nz = std::max(1, static_cast<int>(std::ceil(size.z() / level.cell)));
+    level.head.assign(static_cast<std::size_t>(level.nx) * level.ny * level.nz, -1);
+    levels_.push_back(std::move(level));
+    level_radius *= 0.5;
+  } while (level_radius >= min_radius * (1.0 - 1e-12) && levels_.size() < 24);
+}
+
+int SphereGrid::clampIndex(double x, double cell, int n) {
+  const double i = std::floor(x / cell);
+  return static_cast<int>(std::clamp(i, 0.0, static_cast<double>(n - 1)));
+}
+
+int SphereGrid::levelOf(double radius) const {
+  // Level k holds radii in (top / 2^(k+1), top / 2^k].
+  const double ratio = top_radius_ / std::max(radius, 1e-300);
+  const int k = ratio <= 1.0 ? 0 : static_cast<int>(std::floor(std::log2(ratio) + 1e-12));
+  return std::min(k, static_cast<int>(levels_.size()) - 1);
+}
+
+void SphereGrid::insert(std::int32_t id, const Vec3& centre, double radius) {
+  if (static_cast<std::size_t>(id) >= next_.size())
+    next_.resize(static_cast<std::size_t>(id) + 1, -1);
+  Level& level = levels_[static_cast<std::size_t>(levelOf(radius))];
+  if (radius > level.max_radius) level.max_radius = radius;  // only above the top radius
+  const Vec3 p = centre - lo_;
+  const std::size_t cell =
+      (static_cast<std::size_t>(clampIndex(p.z(), level.cell, level.nz)) * level.ny +
+       clampIndex(p.y(), level.cell, level.ny)) *
+          level.nx +
+      clampIndex(p.x(), level.cell, level.nx);
+  next_[static_cast<std::size_t>(id)] = level.head[cell];
+  level.head[cell] = id;
+  ++level.count;
+}
+
+}  // namespace soilfabric

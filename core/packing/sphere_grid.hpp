@@ -1,0 +1,76 @@
+#pragma once
+/// \file
+/// A multi-level uniform grid of spheres for overlap queries with wide size ratios.
+/// Spheres are binned by radius into levels (radii within a factor 2 per level); each
+/// level has cells about one level-diameter wide, so a query visits a few cells per level
+/// whatever the size ratio, instead of scanning fines through cells sized for the coarsest.
+
+#include <cstdint>
+#include <vector>
+
+#include "common/vec3.hpp"
+
+namespace soilfabric {
+
+class SphereGrid {
+ public:
+  /// A grid over the box [lo, hi] (m) for radii in [min_radius, max_radius] (m).
+  /// Spheres may lie partly outside the box; their centres are clamped to edge cells.
+  SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double max_radius);
+
+  /// Stores sphere `id` (ids are dense, 0..N-1, given in any order).
+  void insert(std::int32_t id, const Vec3& centre, double radius);
+
+  /// Calls `visit(id)` for every stored sphere whose centre may lie within
+  /// `radius + (its radius)` of `centre` (a superset of the overlapping ones). Stops early
+  /// when `visit` returns false; returns false then.
+  template <typename Visit>
+  bool forEachNear(const Vec3& centre, double radius, Visit&& visit) const;
+
+  std::size_t levelCount() const { return levels_.size(); }
+
+ private:
+  struct Level {
+    double max_radius = 0.0;  // largest radius this level holds (m)
+    double cell = 0.0;        // cell edge (m)
+    int nx = 1, ny = 1, nz = 1;
+    std::vector<std::int32_t> head;  // first sphere of each cell, -1 if none
+    std::int64_t count = 0;
+  };
+  int levelOf(double radius) const;
+  static int clampIndex(double x, double cell, int n);
+
+  Vec3 lo_;
+  double top_radius_ = 0.0;
+  std::vector<Level> levels_;
+  std::vector<std::int32_t> next_;  // next sphere in the same cell
+};
+
+template <typename Visit>
+bool SphereGrid::forEachNear(const Vec3& centre, double radius, Visit&& visit) const {
+  for (const Level& level : levels_) {
+    if (level.count == 0) continue;
+    const double reach = radius + level.max_radius;
+    const Vec3 a = centre.array() - reach - lo_.array();
+    const Vec3 b = centre.array() + reach - lo_.array();
+    const int x0 = clampIndex(a.x(), level.cell, level.nx),
+              x1 = clampIndex(b.x(), level.cell, level.nx);
+    const int y0 = clampIndex(a.y(), level.cell, level.ny),
+              y1 = clampIndex(b.y(), level.cell, level.ny);
+    const int z0 = clampIndex(a.z(), level.cell, level.nz),
+              z1 = clampIndex(b.z(), level.cell, level.nz);
+    for (int z = z0; z <= z1; ++z) {
+      for (int y = y0; y <= y1; ++y) {
+        const std::size_t row = (static_cast<std::size_t>(z) * level.ny + y) * level.nx;
+        for (int x = x0; x <= x1; ++x) {
+          for (std::int32_t id = level.head[row + x]; id >= 0; id = next_[id]) {
+            if (!visit(id)) return false;
+          }
+        }
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace soilfabric

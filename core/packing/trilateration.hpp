@@ -1,0 +1,47 @@
+#pragma once
+/// \file
+/// Centres of a sphere tangent to three given spheres (trilateration), and the largest
+/// sphere that fits in the gap between three spheres (the constriction).
+
+#include <array>
+
+#include "common/vec3.hpp"
+
+namespace soilfabric {
+
+/// A sphere: centre (m) and radius (m).
+struct Sphere {
+  Vec3 centre = Vec3::Zero();
+  double radius = 0.0;
+};
+
+/// Outcome of a trilateration.
+enum class TrilaterationStatus {
+  TwoSolutions,  ///< Two mirror centres, one on each side of the plane of the three.
+  Tangent,       ///< The two centres coincide in the plane (the sphere just fits the gap).
+  NoSolution,    ///< The new sphere is too small to reach all three at once.
+  Degenerate,    ///< The three centres are (nearly) collinear or coincide.
+};
+
+struct Trilateration {
+  TrilaterationStatus status = TrilaterationStatus::Degenerate;
+  /// Centres (m) touching all three spheres: `above` on the side of the face normal
+  /// (c1 - c0) x (c2 - c0), `below` on the other side. Valid for TwoSolutions and Tangent.
+  Vec3 above = Vec3::Zero();
+  Vec3 below = Vec3::Zero();
+
+  bool found() const {
+    return status == TrilaterationStatus::TwoSolutions || status == TrilaterationStatus::Tangent;
+  }
+};
+
+/// Centres of a sphere of radius `r` (m) touching spheres `s[0..2]` from outside: at
+/// distance s[i].radius + r from each centre.
+Trilateration trilaterate(const std::array<Sphere, 3>& s, double r);
+
+/// The largest sphere lying in the plane of the three centres and touching all three
+/// (the constriction of the face); radius 0 if the three overlap so much that no gap is
+/// left, or the face is degenerate.
+Sphere constriction(const std::array<Sphere, 3>& s);
+
+}  // namespace soilfabric
