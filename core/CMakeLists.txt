@@ -25,6 +25,7 @@ add_library(soilfabric_core STATIC
   packing/packing_measures.cpp
   packing/packing_report.cpp
   packing/sequential_packing.cpp
+  packing/specimen_fit.cpp
   packing/sphere_grid.cpp
   packing/tangent_sphere.cpp
   packing/trilateration.cpp

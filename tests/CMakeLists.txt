@@ -26,6 +26,10 @@ soilfabric_add_qtest(test_scene_reader SOURCES core/test_scene_reader.cpp
   LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_result_file SOURCES core/test_result_file.cpp
   LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_trilateration SOURCES core/test_trilateration.cpp
+  LIBS soilfabric_core LABELS unit validation)
+soilfabric_add_qtest(test_sequential_packing SOURCES core/test_sequential_packing.cpp
+  LIBS soilfabric_core LABELS unit regression)
 soilfabric_add_qtest(test_cli SOURCES app/test_cli.cpp
   LIBS soilfabric_core LABELS unit regression)
 add_dependencies(test_cli soilfabric-cli)

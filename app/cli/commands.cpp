@@ -24,8 +24,9 @@ const std::vector<Command>& commands() {
       {"run", "run every available stage of the pipeline and write the results",
        "usage: soilfabric-cli run [SCENE] [--out DIR]\n"
        "  Runs the pipeline on SCENE (the built-in default scene when omitted) and writes\n"
-       "  DIR/scene.json (the complete scene), gsd.json, intervals.csv and\n"
-       "  particle-list.h5. DIR defaults to ./results.\n",
+       "  DIR/scene.json (the complete scene), gsd.json (interval table), packing.json\n"
+       "  (packing figures), specimen.h5, particles.csv and intervals.csv.\n"
+       "  DIR defaults to ./results. Compaction and analysis are not available yet.\n",
        runRunCommand},
   };
   return table;

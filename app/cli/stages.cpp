@@ -30,11 +30,15 @@ PackedSpecimen packScene(const LoadedScene& loaded) {
   };
   out.packing =
       packSpecimen(out.gsd.list, scene.specimen.container, scene.specimen.density, options);
-  out.report = makePackingReport(out.packing, scene.specimen.container, options);
+  out.report =
+      makePackingReport(out.packing, scene.specimen.container, scene.specimen.porosity, options);
   progress.finish(std::to_string(out.report.placed) + " of " + std::to_string(out.report.asked) +
                   " particles placed");
   for (const std::string& reason : out.report.unplaced_reasons) {
     std::fprintf(stderr, "pack: %s\n", reason.c_str());
+  }
+  for (const std::string& warning : out.report.warnings) {
+    std::fprintf(stderr, "pack: warning: %s\n", warning.c_str());
   }
   return out;
 }
@@ -63,8 +67,11 @@ void printPackingSummary(const PackingReport& r, std::FILE* to) {
   std::fprintf(to, "Placed: %lld of %lld particles (%.2f %% by number, %.2f %% by mass)\n",
                static_cast<long long>(r.placed), static_cast<long long>(r.asked),
                100.0 * r.placedFractionNumber(), 100.0 * r.placedFractionMass());
-  std::fprintf(to, "Porosity: %.4f overall; core %.4f, shell %.4f, wall layer %.4f\n", m.porosity,
-               m.core_porosity, m.shell_porosity, m.wall_layer_porosity);
+  std::fprintf(to, "Specimen height: %.4g mm (container %.4g mm)\n", r.specimen_height * 1e3,
+               r.container_height * 1e3);
+  std::fprintf(to, "Porosity: %.4f overall (target %.4g); core %.4f, shell %.4f, wall layer %.4f\n",
+               m.porosity, r.target_porosity, m.core_porosity, m.shell_porosity,
+               m.wall_layer_porosity);
   std::fprintf(to, "Profile (centre -> wall):");
   for (const PorosityShell& s : m.profile) std::fprintf(to, " %.3f", s.porosity);
   std::fprintf(to, "\nWorst overlap: %.3g m (%.3g of the smaller radius)\n", m.worst_overlap,

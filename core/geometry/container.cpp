@@ -52,6 +52,10 @@ bool Container::containsSphere(const Vec3& p, double r, double tolerance) const 
   return distanceToWall(p) >= r - tolerance;
 }
 
+Container Container::withHeight(double h) const {
+  return shape_ == Shape::Box ? box(Vec3(extent_.x(), extent_.y(), h)) : cylinder(extent_.x(), h);
+}
+
 std::string Container::describe() const {
   if (shape_ == Shape::Box) {
     return "box " + formatShort(extent_.x()) + " x " + formatShort(extent_.y()) + " x " +

@@ -32,6 +32,8 @@ class Container {
   bool containsSphere(const Vec3& p, double r, double tolerance = 0.0) const;
   /// Distance (m) from `p` to the nearest wall, negative outside.
   double distanceToWall(const Vec3& p) const;
+  /// The same container with height `h` (m) along z.
+  Container withHeight(double h) const;
   /// "box 0.02 x 0.02 x 0.02 m" or "cylinder d 0.02 m, h 0.03 m", for reports.
   std::string describe() const;
 

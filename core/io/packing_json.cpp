@@ -24,6 +24,9 @@ nlohmann::json packingReportToJson(const PackingReport& r) {
           {"placed", r.placed},
           {"placed_fraction_number", r.placedFractionNumber()},
           {"placed_fraction_mass", r.placedFractionMass()},
+          {"target_porosity", r.target_porosity},
+          {"container_height", r.container_height},
+          {"specimen_height", r.specimen_height},
           {"porosity", m.porosity},
           {"core_porosity", m.core_porosity},
           {"shell_porosity", m.shell_porosity},
@@ -36,7 +39,11 @@ nlohmann::json packingReportToJson(const PackingReport& r) {
           {"mean_abs_log_size_ratio", m.mean_abs_log_size_ratio},
           {"size_distance_correlation", m.size_distance_correlation},
           {"intervals", intervals},
-          {"unplaced", r.unplaced_reasons}};
+          {"placed_by_overlap_rule", r.placed_by_overlap_rule},
+          {"placed_by_finer_fallback", r.placed_by_finer_fallback},
+          {"placed_in_constriction", r.placed_in_constriction},
+          {"unplaced", r.unplaced_reasons},
+          {"warnings", r.warnings}};
 }
 
 }  // namespace soilfabric

@@ -15,6 +15,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "packing/packing_measures.hpp"
+#include "packing/specimen_fit.hpp"
 #include "packing/sphere_grid.hpp"
 #include "packing/tangent_sphere.hpp"
 #include "packing/trilateration.hpp"
@@ -85,10 +86,13 @@ struct Check {
 
 class Packer {
  public:
+  // Packs into `container`; the front is ordered by distances in the shape of `metric`
+  // (the real container when growing in a taller column).
   Packer(const ParticleList& list, const Container& container, double density,
-         const PackingOptions& options)
+         const PackingOptions& options, const Container& metric)
       : list_(list),
         container_(container),
+        metric_(metric),
         density_(density),
         options_(options),
         grid_(-0.5 * container.extent(), 0.5 * container.extent(), smallestRadius(list),
@@ -227,11 +231,23 @@ class Packer {
     return (s[0] - centre(apex)).squaredNorm() >= (s[1] - centre(apex)).squaredNorm() ? s[0] : s[1];
   }
 
+  // Complete layer-wise packing grows in layers: a new sphere must sit within a few of its
+  // diameters of the outermost placed centre, so fines do not seep back into the pockets
+  // of the coarse core (which would make the packing discrete).
+  bool inLayerWiseSkin(const Vec3& p, double r) const {
+    if (options_.fill != PackingFill::Complete || options_.arrangement != Arrangement::LayerWise)
+      return true;
+    constexpr double kSkinDiameters = 3.0;
+    const double skin = kSkinDiameters * 2.0 * r / (0.5 * metric_.extent().minCoeff());
+    return normalisedDistance(metric_, p) >= front_u_ - skin;
+  }
+
   // --- placing ---
   std::int32_t place(const Vec3& p, int interval) {
     const auto id = static_cast<std::int32_t>(result_.particles.size());
     result_.particles.add(p, radius_[static_cast<std::size_t>(interval)], density_, interval);
     grid_.insert(id, p, radius_[static_cast<std::size_t>(interval)]);
+    front_u_ = std::max(front_u_, normalisedDistance(metric_, p));
     --remaining_[static_cast<std::size_t>(interval)];
     ++placed_;
     if (placed_ % kProgressEvery == 0) {
@@ -254,19 +270,33 @@ class Packer {
     addFace({a, c, n}, b);
   }
 
+  // Where a face is: the mean of its contact points (sphere-sphere and sphere-wall), so a
+  // face of a coarse grain and two fines sits by the fines, not at the coarse centre.
+  Vec3 faceLocation(const std::array<std::int32_t, 3>& v) const {
+    Vec3 sum = Vec3::Zero();
+    int count = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i + 1; j < 3; ++j) {
+        std::int32_t a = v[static_cast<std::size_t>(i)], b = v[static_cast<std::size_t>(j)];
+        if (isWall(a) && isWall(b)) continue;
+        if (isWall(a)) std::swap(a, b);
+        if (isWall(b)) {
+          const Wall& w = walls_[static_cast<std::size_t>(wallIndex(b))];
+          sum += centre(a) - radius(a) * w.inward;
+        } else {
+          const Vec3 ab = centre(b) - centre(a);
+          sum += centre(a) + radius(a) / (radius(a) + radius(b)) * ab;
+        }
+        ++count;
+      }
+    }
+    return sum / count;
+  }
+
   void addFace(const std::array<std::int32_t, 3>& v, std::int32_t apex) {
     Face f{v, apex, 0.0};
-    if (options_.fill == PackingFill::Complete) {
-      Vec3 sum = Vec3::Zero();
-      int spheres = 0;
-      for (std::int32_t id : v) {
-        if (!isWall(id)) {
-          sum += centre(id);
-          ++spheres;
-        }
-      }
-      f.priority = normalisedDistance(container_, sum / spheres);
-    }
+    if (options_.fill == PackingFill::Complete)
+      f.priority = normalisedDistance(metric_, faceLocation(v));
     const auto index = static_cast<std::int32_t>(faces_.size());
     faces_.push_back(f);
     if (options_.fill == PackingFill::Original) {
@@ -401,6 +431,7 @@ class Packer {
     TrilaterationStatus status;
     const double r = radius_[static_cast<std::size_t>(k)];
     if (candidate(f.v, f.apex, r, p, status)) {
+      if (!inLayerWiseSkin(p, r)) return false;
       const Check c = check(p, r);
       if (c.ok()) {
         openFacesAround(place(p, k), f.v);
@@ -501,6 +532,7 @@ class Packer {
 
   const ParticleList& list_;
   Container container_;
+  Container metric_;
   double density_;
   PackingOptions options_;
   SphereGrid grid_;
@@ -509,6 +541,7 @@ class Packer {
   std::int64_t total_ = 0;
   std::int64_t placed_ = 0;
   bool cancelled_ = false;
+  double front_u_ = 0.0;  // outermost normalised distance of a placed centre
   std::vector<Wall> walls_;
   std::vector<Face> faces_;
   std::unordered_set<FaceKey, FaceKeyHash> closed_;
@@ -527,8 +560,22 @@ PackingResult packSpecimen(const ParticleList& list, const Container& container,
     throw InputError::field("specimen.container", container.describe(),
                             "the packing handles at most 1e9 particles");
   }
-  Packer packer(list, container, density, options);
-  return packer.run();
+  if (options.fill == PackingFill::Original) {
+    return Packer(list, container, density, options, container).run();
+  }
+
+  // Complete: grow between the real side walls in a column with room above and below,
+  // then fit the column to the container height (docs/packing.md).
+  constexpr double kColumnRoom = 3.0;
+  const Container column =
+      container.shape() == Container::Shape::Box
+          ? Container::box(Vec3(container.extent().x(), container.extent().y(),
+                                kColumnRoom * container.extent().z()))
+          : Container::cylinder(container.extent().x(), kColumnRoom * container.extent().z());
+  PackingResult result = Packer(list, column, density, options, container).run();
+  if (result.cancelled) return result;
+  result.column = fitColumnToContainer(result.particles, container);
+  return result;
 }
 
 }  // namespace soilfabric

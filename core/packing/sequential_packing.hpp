@@ -14,6 +14,7 @@
 #include "geometry/container.hpp"
 #include "gsd/particle_list.hpp"
 #include "model/particle_set.hpp"
+#include "packing/specimen_fit.hpp"
 #include "scene/scene.hpp"
 
 namespace soilfabric {
@@ -53,6 +54,8 @@ struct PackingResult {
   std::int64_t placed_by_overlap_rule = 0;    ///< Layer-wise re-placements next to a blocker.
   std::int64_t placed_by_finer_fallback = 0;  ///< Discrete: a finer size on the same face.
   std::int64_t placed_in_constriction = 0;    ///< Discrete: spheres put in a face's gap.
+  /// Complete mode: how the grown column was fitted to the container height.
+  ColumnFit column;
 };
 
 /// Packs `list` into `container` with grain density `density` (kg/m^3).

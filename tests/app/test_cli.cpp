@@ -146,7 +146,7 @@ class TestCli : public QObject {
       const QStringList errors = r.err.split('\n').filter("error:");
       QCOMPARE(errors.size(), 1);
       QVERIFY2(errors.front().contains(field), qPrintable(r.err));
-      QVERIFY(!QFile::exists(dir.filePath("out/particle-list.h5")));
+      QVERIFY(!QFile::exists(dir.filePath("out/specimen.h5")));
     }
   }
 
@@ -158,8 +158,26 @@ class TestCli : public QObject {
     QCOMPARE(runCli({"nonsense"}).exit_code, 2);
   }
 
+  void packIsDeterministicAndStoresItsFigures() {
+    QTemporaryDir dir;
+    const QString scene = SOILFABRIC_SOURCE_DIR "/resources/scenes/default.json";
+    const CliResult a = runCli({"pack", scene, "--out", dir.filePath("a.h5"), "--json"});
+    const CliResult b = runCli({"pack", scene, "--out", dir.filePath("b.h5")});
+    QVERIFY2(a.exit_code == 0 && b.exit_code == 0, qPrintable(a.err + b.err));
+    QFile fa(dir.filePath("a.h5")), fb(dir.filePath("b.h5"));
+    QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
+    QVERIFY(fa.readAll() == fb.readAll());  // same seed, same bytes
+    const QJsonObject o = QJsonDocument::fromJson(a.out.toUtf8()).object();
+    for (const char* key : {"placed", "asked", "porosity", "porosity_profile", "worst_overlap",
+                            "mean_abs_log_size_ratio", "size_distance_correlation", "intervals"}) {
+      QVERIFY2(o.contains(key), key);
+    }
+    QVERIFY(b.out.contains("Placed:"));
+    QCOMPARE(runCli({"pack", scene}).exit_code, 2);  // --out is required
+  }
+
   void helpAndVersion() {
-    for (const QString& c : {QString("gsd"), QString("run")}) {
+    for (const QString& c : {QString("gsd"), QString("pack"), QString("run")}) {
       const CliResult r = runCli({c, "--help"});
       QCOMPARE(r.exit_code, 0);
       QVERIFY(r.out.contains("usage: soilfabric-cli " + c));
@@ -197,13 +215,23 @@ class TestCli : public QObject {
     QTemporaryDir dir;
     const CliResult r = runCli({"run", "--out", dir.path()});
     QVERIFY2(r.exit_code == 0, qPrintable(r.err));
-    for (const char* f : {"scene.json", "gsd.json", "intervals.csv", "particle-list.h5"}) {
+    for (const char* f : {"scene.json", "gsd.json", "packing.json", "intervals.csv",
+                          "particles.csv", "specimen.h5"}) {
       QVERIFY2(QFile::exists(dir.filePath(f)), f);
     }
     const soilfabric::ResultFile result =
-        soilfabric::readResultFile(dir.filePath("particle-list.h5").toStdString());
+        soilfabric::readResultFile(dir.filePath("specimen.h5").toStdString());
     QVERIFY(result.gsd.has_value());
-    QVERIFY(result.gsd->list.total_count > 0);
+    QCOMPARE(result.stage, std::string("packing"));
+    // The default scene packs completely: every particle of the list is in the file.
+    QCOMPARE(static_cast<qint64>(result.particles.size()),
+             static_cast<qint64>(result.gsd->list.total_count));
+    const QJsonObject packing =
+        QJsonDocument::fromJson(QByteArray::fromStdString(result.packing_report_json)).object();
+    QCOMPARE(packing["placed"].toInteger(), static_cast<qint64>(result.particles.size()));
+    QFile csv(dir.filePath("particles.csv"));
+    QVERIFY(csv.open(QIODevice::ReadOnly | QIODevice::Text));
+    QCOMPARE(QString(csv.readAll()).count('\n'), static_cast<int>(result.particles.size()) + 1);
     QVERIFY(QString::fromStdString(result.scene_json).contains("soilfabric-scene/1"));
     // The written scene is complete and reads back as a scene.
     const CliResult again = runCli({"gsd", dir.filePath("scene.json")});

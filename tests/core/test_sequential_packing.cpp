@@ -1,0 +1,218 @@
+// Sequential packing: no overlaps, inside the container, each sphere on three supports,
+// deterministic, complete for NG and WG, layer-wise and discrete measurably different.
+#include <QtTest>
+
+#include <atomic>
+
+#include "common/error.hpp"
+#include "gsd/gsd_report.hpp"
+#include "packing/packing_report.hpp"
+#include "packing/sequential_packing.hpp"
+#include "scene/scene_reader.hpp"
+
+using namespace soilfabric;
+
+namespace {
+
+struct Case {
+  GsdReport gsd;
+  Container container;
+};
+
+// A study preset in a smaller box (a few thousand particles, fast to check by brute force).
+Case preset(const char* file, double edge) {
+  Scene scene = loadScene(std::string(SOILFABRIC_SOURCE_DIR) + "/resources/scenes/" + file);
+  scene.specimen.container = Container::box(Vec3(edge, edge, edge));
+  return {makeGsdReport(scene.gsd, scene.specimen), scene.specimen.container};
+}
+
+PackingResult pack(const Case& c, Arrangement a, PackingFill f, std::uint64_t seed = 1) {
+  PackingOptions o;
+  o.arrangement = a;
+  o.fill = f;
+  o.seed = seed;
+  return packSpecimen(c.gsd.list, c.container, 2650.0, o);
+}
+
+// Brute force over all pairs: the largest overlap relative to the smaller radius.
+double worstOverlap(const ParticleSet& ps) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    for (std::size_t j = i + 1; j < ps.size(); ++j) {
+      const double gap = (ps.position[i] - ps.position[j]).norm() - ps.radius[i] - ps.radius[j];
+      worst = std::max(worst, -gap / std::min(ps.radius[i], ps.radius[j]));
+    }
+  }
+  return worst;
+}
+
+// Supports of particle i at placement: earlier spheres it touches plus container walls.
+int supportsWhenPlaced(const ParticleSet& ps, std::size_t i, const Container& c) {
+  int supports = 0;
+  const double tolerance = 1e-9;
+  for (std::size_t j = 0; j < i; ++j) {
+    const double gap = (ps.position[i] - ps.position[j]).norm() - ps.radius[i] - ps.radius[j];
+    if (std::abs(gap) <= tolerance * (ps.radius[i] + ps.radius[j])) ++supports;
+  }
+  const Vec3 half = 0.5 * c.extent();
+  for (int axis = 0; axis < 2; ++axis) {  // the side walls (complete mode grows between them)
+    for (double side : {-1.0, 1.0}) {
+      if (std::abs(half[axis] - side * ps.position[i][axis] - ps.radius[i]) <=
+          tolerance * ps.radius[i])
+        ++supports;
+    }
+  }
+  return supports;
+}
+
+}  // namespace
+
+class TestSequentialPacking : public QObject {
+  Q_OBJECT
+ private slots:
+  void geometricRules_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<double>("edge");
+    QTest::addColumn<int>("arrangement");
+    QTest::addColumn<int>("fill");
+    for (const auto& [file, edge] :
+         {std::pair{"ng-cu2.0.json", 0.009}, std::pair{"wg-cu3.5.json", 0.0075}}) {
+      for (int a : {0, 1}) {
+        for (int f : {0, 1}) {
+          QTest::newRow(qPrintable(
+              QString("%1 %2 %3").arg(file).arg(a ? "DA" : "LA").arg(f ? "original" : "complete")))
+              << QString(file) << edge << a << f;
+        }
+      }
+    }
+  }
+  void geometricRules() {
+    QFETCH(QString, file);
+    QFETCH(double, edge);
+    QFETCH(int, arrangement);
+    QFETCH(int, fill);
+    const Case c = preset(file.toUtf8().constData(), edge);
+    const auto a = arrangement ? Arrangement::Discrete : Arrangement::LayerWise;
+    const auto f = fill ? PackingFill::Original : PackingFill::Complete;
+    const PackingResult r = pack(c, a, f);
+    const ParticleSet& ps = r.particles;
+    QVERIFY(ps.size() > 100);
+    QVERIFY(ps.consistent());
+    // No two spheres overlap beyond the tolerance.
+    QVERIFY2(worstOverlap(ps) < 1e-8, qPrintable(QString::number(worstOverlap(ps))));
+    // Every sphere inside the container it occupies.
+    const Container occupied = specimenContainer(r, c.container);
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      QVERIFY(occupied.containsSphere(ps.position[i], ps.radius[i], 1e-9 * ps.radius[i]));
+    // Every sphere after the first four touched three earlier spheres (or walls) when
+    // placed. A stretched column has moved them apart, and a discrete plug in a face's
+    // gap touches none by design: those are the only exceptions.
+    if (r.column.stretch == 1.0) {
+      std::int64_t without_support = 0;
+      for (std::size_t i = 4; i < ps.size(); ++i)
+        without_support += supportsWhenPlaced(ps, i, c.container) < 3;
+      QVERIFY2(without_support <= r.placed_in_constriction,
+               qPrintable(QString::number(without_support)));
+    }
+    // Placement order is coarse to fine within the rules: ids are stable, intervals valid.
+    for (std::size_t i = 0; i < ps.size(); ++i) QVERIFY(ps.interval[i] >= 0 && ps.interval[i] < 20);
+    // Asked versus placed adds up.
+    std::int64_t placed = 0;
+    for (const IntervalPlacement& p : r.intervals) {
+      QVERIFY(p.placed <= p.asked);
+      placed += p.placed;
+    }
+    QCOMPARE(placed, static_cast<std::int64_t>(ps.size()));
+    QCOMPARE(r.unplaced_reasons.empty(), placed == c.gsd.list.total_count);
+  }
+
+  void completeModePlacesTheWholeList_data() {
+    QTest::addColumn<QString>("file");
+    QTest::newRow("NG Cu 2.0") << "ng-cu2.0.json";
+    QTest::newRow("NG Cu 2.5") << "ng-cu2.5.json";
+    QTest::newRow("WG Cu 3.0") << "wg-cu3.0.json";
+    QTest::newRow("WG Cu 3.5") << "wg-cu3.5.json";
+  }
+  void completeModePlacesTheWholeList() {
+    QFETCH(QString, file);
+    const Case c = preset(file.toUtf8().constData(), 0.012);
+    for (Arrangement a : {Arrangement::LayerWise, Arrangement::Discrete}) {
+      const PackingResult r = pack(c, a, PackingFill::Complete);
+      QCOMPARE(static_cast<std::int64_t>(r.particles.size()), c.gsd.list.total_count);
+      QVERIFY(r.unplaced_reasons.empty());
+    }
+  }
+
+  void sameSeedSameBytesOtherSeedOtherPacking() {
+    const Case c = preset("ng-cu2.0.json", 0.008);
+    for (PackingFill f : {PackingFill::Complete, PackingFill::Original}) {
+      const PackingResult a = pack(c, Arrangement::Discrete, f, 5);
+      const PackingResult b = pack(c, Arrangement::Discrete, f, 5);
+      const PackingResult other = pack(c, Arrangement::Discrete, f, 6);
+      QVERIFY(a.particles == b.particles);
+      QVERIFY(!(a.particles == other.particles));
+    }
+  }
+
+  void layerWiseAndDiscreteDifferInArrangement() {
+    for (const auto& [file, edge] :
+         {std::pair{"ng-cu2.0.json", 0.012}, std::pair{"wg-cu3.5.json", 0.01}}) {
+      const Case c = preset(file, edge);
+      PackingOptions la, da;
+      la.arrangement = Arrangement::LayerWise;
+      da.arrangement = Arrangement::Discrete;
+      const PackingReport rl = makePackingReport(
+          pack(c, Arrangement::LayerWise, PackingFill::Complete), c.container, 0.35, la);
+      const PackingReport rd = makePackingReport(
+          pack(c, Arrangement::Discrete, PackingFill::Complete), c.container, 0.35, da);
+      // Layer-wise: neighbours of similar size, size falling with distance from the centre.
+      QVERIFY2(rl.measures.mean_abs_log_size_ratio < 0.8 * rd.measures.mean_abs_log_size_ratio,
+               qPrintable(QString("%1 vs %2")
+                              .arg(rl.measures.mean_abs_log_size_ratio)
+                              .arg(rd.measures.mean_abs_log_size_ratio)));
+      QVERIFY2(rl.measures.size_distance_correlation < rd.measures.size_distance_correlation - 0.1,
+               qPrintable(QString("%1 vs %2")
+                              .arg(rl.measures.size_distance_correlation)
+                              .arg(rd.measures.size_distance_correlation)));
+    }
+  }
+
+  void progressIsReportedAndCancelStops() {
+    const Case c = preset("wg-cu3.5.json", 0.01);
+    PackingOptions o;
+    std::vector<double> fractions;
+    o.progress = [&](double f, std::int64_t) { fractions.push_back(f); };
+    const PackingResult full = packSpecimen(c.gsd.list, c.container, 2650, o);
+    QVERIFY(fractions.size() > 3);
+    QVERIFY(std::is_sorted(fractions.begin(), fractions.end()));
+    QCOMPARE(fractions.back(), 1.0);
+    std::atomic<bool> cancel{false};
+    o.cancel = &cancel;
+    o.progress = [&](double f, std::int64_t) {
+      if (f > 0.2) cancel = true;
+    };
+    const PackingResult stopped = packSpecimen(c.gsd.list, c.container, 2650, o);
+    QVERIFY(stopped.cancelled);
+    QVERIFY(stopped.particles.size() < full.particles.size() / 2);
+    QVERIFY(!stopped.unplaced_reasons.empty());
+  }
+
+  void seedThatDoesNotFitIsAnInputError() {
+    // A tetrahedron of four 3 mm grains is at least 1.7 diameters thick in any direction,
+    // so it cannot stand in a 3.5 mm slot, though one grain fits the slot's width.
+    const GradingCurve curve({{2.9e-3, 0}, {3.0e-3, 100}});
+    const Container box = Container::box(Vec3(3.5e-3, 20e-3, 20e-3));
+    const ParticleList list = buildParticleList(splitEqualMass(curve, 2), box, {0.35, 2650});
+    QVERIFY(list.total_count >= 4);
+    bool threw = false;
+    try {
+      pack({makeGsdReport(curve, list), box}, Arrangement::LayerWise, PackingFill::Original);
+    } catch (const InputError& e) {
+      threw = QString(e.what()).contains("specimen.container");
+    }
+    QVERIFY(threw);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestSequentialPacking)
+#include "test_sequential_packing.moc"
