@@ -3,3 +3,6 @@
 add_executable(bench_particle_list bench_particle_list.cpp)
 target_link_libraries(bench_particle_list PRIVATE soilfabric_core soilfabric_warnings)
 target_compile_definitions(bench_particle_list PRIVATE SOILFABRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_packing bench_packing.cpp)
+target_link_libraries(bench_packing PRIVATE soilfabric_core soilfabric_warnings)

@@ -195,10 +195,7 @@ class Packer {
       }
     }
     grid_.forEachNear(p, r, [&](std::int32_t id) {
-      const double reach = r + radius(id);
-      const double allowed = options_.overlap_tolerance * std::min(r, radius(id));
-      const double d2 = (centre(id) - p).squaredNorm();
-      if (d2 < (reach - allowed) * (reach - allowed)) {
+      if (overlaps(id, p, r)) {
         ++c.blockers;
         c.blocker = id;
         if (c.blockers > 1) return false;
@@ -206,6 +203,13 @@ class Packer {
       return true;
     });
     return c;
+  }
+
+  // Whether a sphere (p, r) overlaps placed sphere `id` beyond the tolerance.
+  bool overlaps(std::int32_t id, const Vec3& p, double r) const {
+    const double reach = r + radius(id);
+    const double allowed = options_.overlap_tolerance * std::min(r, radius(id));
+    return (centre(id) - p).squaredNorm() < (reach - allowed) * (reach - allowed);
   }
 
   // The centre of a sphere of radius r on `face`, on the side away from its apex.
@@ -389,7 +393,9 @@ class Packer {
   }
 
   // Discrete fallback: finer intervals on the same face, then the face's constriction.
-  bool tryFiner(const Face& f, int from) {
+  // `blocker` is a sphere that blocked the coarser trial (or kNone): the next, slightly
+  // smaller trial usually overlaps it too, which one distance tells without a grid query.
+  bool tryFiner(const Face& f, int from, std::int32_t blocker) {
     for (int k = largestRemaining(from); k != kNone; k = largestRemaining(k + 1)) {
       Vec3 p;
       TrilaterationStatus status;
@@ -398,11 +404,14 @@ class Packer {
         // Finer spheres only fall through the gap more easily: go to the constriction.
         break;
       }
-      if (check(p, r).ok()) {
+      if (blocker != kNone && overlaps(blocker, p, r)) continue;
+      const Check c = check(p, r);
+      if (c.ok()) {
         openFacesAround(place(p, k), f.v);
         ++result_.placed_by_finer_fallback;
         return true;
       }
+      if (c.blockers > 0) blocker = c.blocker;
     }
     if (isWall(f.v[0]) || isWall(f.v[1]) || isWall(f.v[2])) return false;
     const Sphere gap = constriction({sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])});
@@ -430,9 +439,11 @@ class Packer {
     Vec3 p;
     TrilaterationStatus status;
     const double r = radius_[static_cast<std::size_t>(k)];
+    std::int32_t blocker = kNone;
     if (candidate(f.v, f.apex, r, p, status)) {
       if (!inLayerWiseSkin(p, r)) return false;
       const Check c = check(p, r);
+      if (c.blockers > 0) blocker = c.blocker;
       if (c.ok()) {
         openFacesAround(place(p, k), f.v);
         return true;
@@ -447,7 +458,7 @@ class Packer {
         return false;
       }
     }
-    if (options_.arrangement == Arrangement::Discrete) return tryFiner(f, k + 1);
+    if (options_.arrangement == Arrangement::Discrete) return tryFiner(f, k + 1, blocker);
     return false;
   }
 

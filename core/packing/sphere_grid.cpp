@@ -30,11 +30,6 @@ SphereGrid::SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double
   } while (level_radius >= min_radius * (1.0 - 1e-12) && levels_.size() < 24);
 }
 
-int SphereGrid::clampIndex(double x, double cell, int n) {
-  const double i = std::floor(x / cell);
-  return static_cast<int>(std::clamp(i, 0.0, static_cast<double>(n - 1)));
-}
-
 int SphereGrid::levelOf(double radius) const {
   // Level k holds radii in (top / 2^(k+1), top / 2^k].
   const double ratio = top_radius_ / std::max(radius, 1e-300);
@@ -43,8 +38,14 @@ int SphereGrid::levelOf(double radius) const {
 }
 
 void SphereGrid::insert(std::int32_t id, const Vec3& centre, double radius) {
-  if (static_cast<std::size_t>(id) >= next_.size())
-    next_.resize(static_cast<std::size_t>(id) + 1, -1);
+  const auto index = static_cast<std::size_t>(id);
+  if (index >= next_.size()) {
+    // Grow geometrically: ids usually arrive in order, one at a time.
+    const std::size_t size = std::max(index + 1, 2 * next_.size());
+    next_.resize(size, -1);
+    spheres_.resize(size, Eigen::Vector4d::Zero());
+  }
+  spheres_[index] = Eigen::Vector4d(centre.x(), centre.y(), centre.z(), radius);
   Level& level = levels_[static_cast<std::size_t>(levelOf(radius))];
   if (radius > level.max_radius) level.max_radius = radius;  // only above the top radius
   const Vec3 p = centre - lo_;

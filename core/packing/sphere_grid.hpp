@@ -21,6 +21,12 @@ class SphereGrid {
   /// Stores sphere `id` (ids are dense, 0..N-1, given in any order).
   void insert(std::int32_t id, const Vec3& centre, double radius);
 
+  /// Centre (x, y, z) and radius (w) of stored sphere `id`, kept beside the cells so a
+  /// query reads one contiguous record per candidate.
+  const Eigen::Vector4d& sphere(std::int32_t id) const {
+    return spheres_[static_cast<std::size_t>(id)];
+  }
+
   /// Calls `visit(id)` for every stored sphere whose centre may lie within
   /// `radius + (its radius)` of `centre` (a superset of the overlapping ones). Stops early
   /// when `visit` returns false; returns false then.
@@ -38,12 +44,18 @@ class SphereGrid {
     std::int64_t count = 0;
   };
   int levelOf(double radius) const;
-  static int clampIndex(double x, double cell, int n);
+  // Cell index of coordinate x (from the grid origin), clamped to the grid.
+  static int clampIndex(double x, double cell, int n) {
+    const double i = x / cell;  // clamp in double: far points must not overflow the int
+    if (!(i >= 1.0)) return 0;  // also catches NaN
+    return i >= n - 1 ? n - 1 : static_cast<int>(i);
+  }
 
   Vec3 lo_;
   double top_radius_ = 0.0;
   std::vector<Level> levels_;
-  std::vector<std::int32_t> next_;  // next sphere in the same cell
+  std::vector<std::int32_t> next_;        // next sphere in the same cell
+  std::vector<Eigen::Vector4d> spheres_;  // x, y, z, radius by id
 };
 
 template <typename Visit>
