@@ -197,6 +197,42 @@ class TestSequentialPacking : public QObject {
     QVERIFY(!stopped.unplaced_reasons.empty());
   }
 
+  void unusualSpecimensPackCleanly_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<double>("porosity");
+    QTest::newRow("cylinder") << "cylinder" << 0.35;
+    QTest::newRow("flat box") << "flat" << 0.35;
+    QTest::newRow("a few particles") << "few" << 0.995;
+    QTest::newRow("one size only") << "uniform" << 0.35;
+  }
+  void unusualSpecimensPackCleanly() {
+    QFETCH(QString, name);
+    QFETCH(double, porosity);
+    const GradingCurve curve =
+        name == "uniform" ? GradingCurve({{0.99e-3, 0}, {1e-3, 100}})
+                          : GradingCurve({{0.6e-3, 0}, {1e-3, 30}, {2e-3, 80}, {3e-3, 100}});
+    const Container container = name == "cylinder" ? Container::cylinder(0.012, 0.012)
+                                : name == "flat"   ? Container::box(Vec3(0.02, 0.02, 0.006))
+                                                   : Container::box(Vec3(0.01, 0.01, 0.01));
+    const ParticleList list =
+        buildParticleList(splitEqualMass(curve, 5), container, {porosity, 2650});
+    for (PackingFill f : {PackingFill::Complete, PackingFill::Original}) {
+      for (Arrangement a : {Arrangement::LayerWise, Arrangement::Discrete}) {
+        const PackingResult r = pack({makeGsdReport(curve, list), container}, a, f);
+        QVERIFY(!r.particles.empty());
+        QVERIFY(worstOverlap(r.particles) < 1e-8);
+        const Container occupied = specimenContainer(r, container);
+        QCOMPARE(occupied.shape(), container.shape());
+        for (std::size_t i = 0; i < r.particles.size(); ++i) {
+          QVERIFY(occupied.containsSphere(r.particles.position[i], r.particles.radius[i],
+                                          1e-9 * r.particles.radius[i]));
+        }
+        if (f == PackingFill::Complete)
+          QCOMPARE(static_cast<std::int64_t>(r.particles.size()), list.total_count);
+      }
+    }
+  }
+
   void seedThatDoesNotFitIsAnInputError() {
     // A tetrahedron of four 3 mm grains is at least 1.7 diameters thick in any direction,
     // so it cannot stand in a 3.5 mm slot, though one grain fits the slot's width.
