@@ -10,6 +10,8 @@ configure_file(scene/default_scene.hpp.in
 add_library(soilfabric_core STATIC
   common/error.cpp
   common/number_format.cpp
+  dem/contact_parameters.cpp
+  dem/simulation.cpp
   geometry/container.cpp
   gsd/grading_curve.cpp
   gsd/equal_mass_intervals.cpp

@@ -30,6 +30,8 @@ soilfabric_add_qtest(test_trilateration SOURCES core/test_trilateration.cpp
   LIBS soilfabric_core LABELS unit validation)
 soilfabric_add_qtest(test_sequential_packing SOURCES core/test_sequential_packing.cpp
   LIBS soilfabric_core LABELS unit regression)
+soilfabric_add_qtest(test_dem_contact SOURCES validation/test_dem_contact.cpp
+  LIBS soilfabric_core LABELS validation)
 soilfabric_add_qtest(test_cli SOURCES app/test_cli.cpp
   LIBS soilfabric_core LABELS unit regression)
 add_dependencies(test_cli soilfabric-cli)

@@ -376,9 +376,12 @@ class Packer {
       if (tangentCentres({obstacle(base[0]), obstacle(base[1]), obstacle(base[2])}, r, solutions) ==
           0)
         continue;
+      const std::int32_t third = f.v[static_cast<std::size_t>(pr[2])];
       for (const Vec3& p : solutions) {
         const double distance = (p - first_try).squaredNorm();
         if (found && distance >= best_distance) continue;
+        // The face's third member is the likeliest to be in the way: one distance first.
+        if (!isWall(third) && overlaps(third, p, r)) continue;
         if (!check(p, r).ok()) continue;
         found = true;
         best = p;
@@ -467,7 +470,7 @@ class Packer {
   // The published rules: first in, first out; every face tried once.
   void runFifo() {
     while (!fifo_.empty() && !stop()) {
-      const Face f = faces_[static_cast<std::size_t>(fifo_.front())];
+      const Face f = faces_[static_cast<std::size_t>(fifo_.front())];  // a copy, as faces_ grows
       fifo_.pop_front();
       if (closed_.count(faceKey(f.v)) != 0) continue;
       bool smaller_may_fit = false;
@@ -497,7 +500,7 @@ class Packer {
       if (heap_.empty()) continue;
       const std::int32_t index = heap_.top().second;
       heap_.pop();
-      const Face f = faces_[static_cast<std::size_t>(index)];
+      const Face f = faces_[static_cast<std::size_t>(index)];  // a copy, as faces_ grows
       if (closed_.count(faceKey(f.v)) != 0) continue;
       bool smaller_may_fit = false;
       if (!tryFace(f, smaller_may_fit) && smaller_may_fit) {

@@ -5,13 +5,8 @@
 
 namespace soilfabric {
 
-namespace {
-// Cells per level are capped so a pathological scene cannot exhaust memory; beyond it the
-// level's cells simply grow (queries get slower, never wrong).
-constexpr double kMaxCellsPerLevel = 64.0 * 1024 * 1024;
-}  // namespace
-
-SphereGrid::SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double max_radius)
+SphereGrid::SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double max_radius,
+                       double max_cells_per_level)
     : lo_(lo), top_radius_(max_radius) {
   const Vec3 size = (hi - lo).cwiseMax(Vec3::Constant(1e-300));
   double level_radius = max_radius;
@@ -20,7 +15,8 @@ SphereGrid::SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double
     level.max_radius = level_radius;
     level.cell = 2.0 * level_radius;
     const double cells = (size / level.cell).array().ceil().prod();
-    if (cells > kMaxCellsPerLevel) level.cell *= std::cbrt(cells / kMaxCellsPerLevel);
+    // Beyond the cap the level's cells grow: queries get slower, never wrong.
+    if (cells > max_cells_per_level) level.cell *= std::cbrt(cells / max_cells_per_level);
     level.nx = std::max(1, static_cast<int>(std::ceil(size.x() / level.cell)));
     level.ny = std::max(1, static_cast<int>(std::ceil(size.y() / level.cell)));
     level.nz = std::max(1, static_cast<int>(std::ceil(size.z() / level.cell)));

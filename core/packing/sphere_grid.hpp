@@ -16,7 +16,10 @@ class SphereGrid {
  public:
   /// A grid over the box [lo, hi] (m) for radii in [min_radius, max_radius] (m).
   /// Spheres may lie partly outside the box; their centres are clamped to edge cells.
-  SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double max_radius);
+  /// A level never has more than `max_cells_per_level` cells (its cells grow instead), so
+  /// a scattered set cannot make the grid huge.
+  SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double max_radius,
+             double max_cells_per_level = 4.0 * 1024 * 1024);
 
   /// Stores sphere `id` (ids are dense, 0..N-1, given in any order).
   void insert(std::int32_t id, const Vec3& centre, double radius);

@@ -1,0 +1,340 @@
+#include "dem/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "packing/sphere_grid.hpp"
+
+namespace soilfabric::dem {
+
+namespace {
+
+// Finiteness is checked every few steps: a NaN spreads to every neighbour within a few
+// steps anyway, and the check costs a pass over all particles.
+constexpr int kFiniteCheckEvery = 16;
+
+// Below this many particles a parallel region costs more than it saves.
+constexpr std::size_t kParallelFrom = 2048;
+
+struct ContactForce {
+  Vec3 force = Vec3::Zero();  // on the first body (N)
+  double fn = 0.0;            // normal force, > 0 pushes apart (N)
+  double ft = 0.0;            // tangential force magnitude (N)
+};
+
+// The linear law for one contact. n points from the second body to the first, v_rel is
+// the first body's contact-point velocity relative to the second's, `shear` the
+// tangential spring (updated in place).
+ContactForce linearContact(const Vec3& n, double overlap, const Vec3& v_rel, double m_eff,
+                           double gn, const ContactParameters& p, double dt, Vec3& shear) {
+  ContactForce out;
+  const double vn = v_rel.dot(n);
+  double fn = p.kn * overlap - gn * m_eff * vn;
+  if (!p.tension && fn < 0.0) fn = 0.0;
+  const Vec3 vt = v_rel - vn * n;
+  // Keep the spring in the tangent plane as the contact rotates, at its length.
+  const double length = shear.norm();
+  shear -= shear.dot(n) * n;
+  const double projected = shear.norm();
+  if (projected > 0.0) shear *= length / projected;
+  shear += vt * dt;
+  const Vec3 damping = -p.gt * m_eff * vt;
+  Vec3 ft = -p.kt * shear + damping;
+  const double cap = p.mu * std::abs(fn);
+  const double magnitude = ft.norm();
+  if (magnitude > cap) {
+    // Sliding: the force sits on the Coulomb limit and the spring shrinks to match it.
+    const double ratio = magnitude > 0.0 ? cap / magnitude : 0.0;
+    ft *= ratio;
+    if (p.kt > 0.0) shear = -(ft - damping) / p.kt;
+  }
+  out.force = fn * n + ft;
+  out.fn = fn;
+  out.ft = ft.norm();
+  return out;
+}
+
+}  // namespace
+
+double stableTimeStep(const ParticleSet& particles, double k_max) {
+  double m_min = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < particles.size(); ++i) m_min = std::min(m_min, particles.mass(i));
+  return std::sqrt(2.0 * m_min / k_max);
+}
+
+Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
+                       const SimulationSettings& s)
+    : settings_(s), p_(particles), walls_(std::move(walls)) {
+  if (!(s.dt > 0.0) || !std::isfinite(s.dt)) {
+    throw InputError::field("time.dt", formatShort(s.dt), "must be a time step > 0 s");
+  }
+  const std::size_t n = p_.size();
+  mass_.resize(n);
+  inv_mass_.resize(n);
+  inv_inertia_.resize(n);
+  double r_min = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(p_.radius[i] > 0.0) || !(p_.density[i] > 0.0) || !p_.position[i].allFinite()) {
+      throw InputError::field("particles[" + std::to_string(i) + "]",
+                              "radius " + formatShort(p_.radius[i]) + " m, density " +
+                                  formatShort(p_.density[i]) + " kg/m^3",
+                              "radius and density must be > 0 and the position finite");
+    }
+    mass_[i] = p_.mass(i);
+    const bool fixed = p_.fixed[i] != 0;
+    inv_mass_[i] = fixed ? 0.0 : 1.0 / mass_[i];
+    inv_inertia_[i] = fixed ? 0.0 : 1.0 / (0.4 * mass_[i] * p_.radius[i] * p_.radius[i]);
+    r_min = std::min(r_min, p_.radius[i]);
+  }
+  skin_ = n > 0 ? s.skin_fraction * r_min : 0.0;
+  force_.assign(n, Vec3::Zero());
+  torque_.assign(n, Vec3::Zero());
+  wall_force_.assign(walls_.size(), Vec3::Zero());
+  wall_shear_.assign(n * walls_.size(), Vec3::Zero());
+  wall_fn_.assign(n * walls_.size(), 0.0);
+  wall_ft_.assign(n * walls_.size(), 0.0);
+  wall_overlap_.assign(n * walls_.size(), 0.0);
+  wall_particle_force_.assign(n * walls_.size(), Vec3::Zero());
+  buildNeighbourList();
+  computeForces();
+}
+
+void Simulation::buildNeighbourList() {
+  const std::size_t n = p_.size();
+  std::vector<Pair> pairs;
+  if (n > 1) {
+    Vec3 lo = p_.position[0], hi = p_.position[0];
+    for (const Vec3& x : p_.position) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    const auto [r_min, r_max] = std::minmax_element(p_.radius.begin(), p_.radius.end());
+    // A few cells per particle at most: the list is rebuilt often, and a scattered set
+    // (particles flying off) must not allocate a huge grid each time.
+    SphereGrid grid(lo, hi, *r_min, *r_max, 4.0 * static_cast<double>(n) + 1024.0);
+    for (std::size_t i = 0; i < n; ++i)
+      grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      grid.forEachNear(p_.position[i], p_.radius[i] + skin_, [&](std::int32_t j) {
+        if (static_cast<std::size_t>(j) <= i) return true;
+        const double reach = p_.radius[i] + p_.radius[static_cast<std::size_t>(j)] + skin_;
+        if ((p_.position[static_cast<std::size_t>(j)] - p_.position[i]).squaredNorm() <
+            reach * reach) {
+          pairs.push_back({static_cast<std::int32_t>(i), j});
+        }
+        return true;
+      });
+    }
+    std::sort(pairs.begin(), pairs.end(),
+              [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  }
+  // Carry tangential springs over from the old list (both sorted: one merge).
+  std::vector<Vec3> shear(pairs.size(), Vec3::Zero());
+  std::size_t old = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    while (old < pairs_.size() && (pairs_[old].i < pairs[k].i ||
+                                   (pairs_[old].i == pairs[k].i && pairs_[old].j < pairs[k].j)))
+      ++old;
+    if (old < pairs_.size() && pairs_[old].i == pairs[k].i && pairs_[old].j == pairs[k].j)
+      shear[k] = shear_[old];
+  }
+  pairs_ = std::move(pairs);
+  shear_ = std::move(shear);
+  const std::size_t m = pairs_.size();
+  pair_force_.assign(m, Vec3::Zero());
+  pair_torque_i_.assign(m, Vec3::Zero());
+  pair_torque_j_.assign(m, Vec3::Zero());
+  pair_fn_.assign(m, 0.0);
+  pair_ft_.assign(m, 0.0);
+  pair_overlap_.assign(m, 0.0);
+  // Incidence lists: pair k appears for i as k and for j as ~k (bitwise not).
+  incidence_offset_.assign(n + 1, 0);
+  for (const Pair& pr : pairs_) {
+    ++incidence_offset_[static_cast<std::size_t>(pr.i) + 1];
+    ++incidence_offset_[static_cast<std::size_t>(pr.j) + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) incidence_offset_[i + 1] += incidence_offset_[i];
+  incidence_pair_.assign(2 * m, 0);
+  std::vector<std::int32_t> fill(incidence_offset_.begin(), incidence_offset_.end() - 1);
+  for (std::size_t k = 0; k < m; ++k) {
+    incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].i)]++)] =
+        static_cast<std::int32_t>(k);
+    incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].j)]++)] =
+        ~static_cast<std::int32_t>(k);
+  }
+  built_at_ = p_.position;
+}
+
+bool Simulation::needsRebuild() const {
+  const double limit = 0.25 * skin_ * skin_;  // half the skin, squared
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if ((p_.position[i] - built_at_[i]).squaredNorm() > limit) return true;
+  }
+  return false;
+}
+
+void Simulation::computeForces() {
+  const std::size_t n = p_.size();
+  const double dt = settings_.dt;
+  const ContactParameters& pp = settings_.particle;
+  const auto m = static_cast<std::int64_t>(pairs_.size());
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::int64_t k = 0; k < m; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const auto i = static_cast<std::size_t>(pairs_[kk].i),
+               j = static_cast<std::size_t>(pairs_[kk].j);
+    const Vec3 d = p_.position[i] - p_.position[j];
+    const double distance = d.norm();
+    const double overlap = p_.radius[i] + p_.radius[j] - distance;
+    if (overlap <= 0.0 || distance <= 0.0) {
+      shear_[kk].setZero();
+      pair_force_[kk].setZero();
+      pair_torque_i_[kk].setZero();
+      pair_torque_j_[kk].setZero();
+      pair_fn_[kk] = pair_ft_[kk] = pair_overlap_[kk] = 0.0;
+      continue;
+    }
+    const Vec3 normal = d / distance;  // from j to i
+    const Vec3 arm_i = -p_.radius[i] * normal, arm_j = p_.radius[j] * normal;
+    const Vec3 v_rel = (p_.velocity[i] + p_.angular_velocity[i].cross(arm_i)) -
+                       (p_.velocity[j] + p_.angular_velocity[j].cross(arm_j));
+    const double m_eff = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
+    const ContactForce c =
+        linearContact(normal, overlap, v_rel, m_eff, normalDamping(pp, m_eff), pp, dt, shear_[kk]);
+    const Vec3 tangential = c.force - c.fn * normal;
+    pair_force_[kk] = c.force;
+    pair_torque_i_[kk] = arm_i.cross(tangential);
+    pair_torque_j_[kk] = arm_j.cross(-tangential);
+    pair_fn_[kk] = c.fn;
+    pair_ft_[kk] = c.ft;
+    pair_overlap_[kk] = overlap;
+  }
+  const ContactParameters& wp = settings_.wall;
+  const std::size_t walls = walls_.size();
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    Vec3 f = mass_[i] * settings_.gravity, t = Vec3::Zero();
+    // Fixed order: the pairs of i as listed, then the walls.
+    for (std::int32_t e = incidence_offset_[i]; e < incidence_offset_[i + 1]; ++e) {
+      const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
+      if (code >= 0) {
+        f += pair_force_[static_cast<std::size_t>(code)];
+        t += pair_torque_i_[static_cast<std::size_t>(code)];
+      } else {
+        f -= pair_force_[static_cast<std::size_t>(~code)];
+        t += pair_torque_j_[static_cast<std::size_t>(~code)];
+      }
+    }
+    for (std::size_t w = 0; w < walls; ++w) {
+      const std::size_t slot = i * walls + w;
+      const Wall& wall = walls_[w];
+      const double overlap = p_.radius[i] - (p_.position[i] - wall.point).dot(wall.normal);
+      if (overlap <= 0.0) {
+        wall_shear_[slot].setZero();
+        wall_fn_[slot] = wall_ft_[slot] = wall_overlap_[slot] = 0.0;
+        wall_particle_force_[slot].setZero();
+        continue;
+      }
+      const Vec3 arm = -p_.radius[i] * wall.normal;
+      const Vec3 v_rel = p_.velocity[i] + p_.angular_velocity[i].cross(arm) - wall.velocity;
+      const ContactForce c = linearContact(wall.normal, overlap, v_rel, mass_[i],
+                                           normalDamping(wp, mass_[i]), wp, dt, wall_shear_[slot]);
+      f += c.force;
+      t += arm.cross(c.force - c.fn * wall.normal);
+      wall_fn_[slot] = c.fn;
+      wall_ft_[slot] = c.ft;
+      wall_overlap_[slot] = overlap;
+      wall_particle_force_[slot] = c.force;
+    }
+    force_[i] = f;
+    torque_[i] = t;
+  }
+  for (std::size_t w = 0; w < walls; ++w) {
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) sum -= wall_particle_force_[i * walls + w];
+    wall_force_[w] = sum;
+  }
+}
+
+StepStatus Simulation::step(std::int64_t count) {
+  const double dt = settings_.dt;
+  const std::size_t n = p_.size();
+  for (std::int64_t s = 0; s < count; ++s) {
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
+      p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+      p_.position[i] += dt * p_.velocity[i];
+    }
+    for (Wall& w : walls_) w.point += dt * w.velocity;
+    if (needsRebuild()) buildNeighbourList();
+    computeForces();
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
+      p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+    }
+    time_ += dt;
+    ++steps_;
+    if (steps_ % kFiniteCheckEvery == 0 || s + 1 == count) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!p_.position[i].allFinite() || !p_.velocity[i].allFinite()) {
+          return {false, "state of particle " + std::to_string(i) + " is not finite at t = " +
+                             formatShort(time_) + " s (step " + std::to_string(steps_) +
+                             "): the time step is likely too large for the stiffness, or "
+                             "the particles started overlapping deeply"};
+        }
+      }
+    }
+  }
+  return {};
+}
+
+double Simulation::kineticEnergy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.fixed[i] != 0) continue;
+    const double inertia = 0.4 * mass_[i] * p_.radius[i] * p_.radius[i];
+    e += 0.5 * mass_[i] * p_.velocity[i].squaredNorm() +
+         0.5 * inertia * p_.angular_velocity[i].squaredNorm();
+  }
+  return e;
+}
+
+double Simulation::elasticEnergy() const {
+  double e = 0.0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    e += 0.5 * settings_.particle.kn * pair_overlap_[k] * pair_overlap_[k] +
+         0.5 * settings_.particle.kt * shear_[k].squaredNorm();
+  }
+  for (std::size_t s = 0; s < wall_overlap_.size(); ++s) {
+    e += 0.5 * settings_.wall.kn * wall_overlap_[s] * wall_overlap_[s] +
+         0.5 * settings_.wall.kt * wall_shear_[s].squaredNorm();
+  }
+  return e;
+}
+
+ParticleSet Simulation::state() const { return p_; }
+
+std::vector<ContactRecord> Simulation::contacts() const {
+  std::vector<ContactRecord> out;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (pair_overlap_[k] > 0.0)
+      out.push_back({pairs_[k].i, pairs_[k].j, pair_fn_[k], pair_ft_[k], pair_overlap_[k]});
+  }
+  const std::size_t walls = walls_.size();
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::size_t w = 0; w < walls; ++w) {
+      const std::size_t slot = i * walls + w;
+      if (wall_overlap_[slot] > 0.0) {
+        out.push_back({static_cast<std::int32_t>(i), -1 - static_cast<std::int32_t>(w),
+                       wall_fn_[slot], wall_ft_[slot], wall_overlap_[slot]});
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace soilfabric::dem

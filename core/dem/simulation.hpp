@@ -1,0 +1,113 @@
+#pragma once
+/// \file
+/// Discrete element simulation of spheres and plane walls with the linear contact law
+/// (normal spring-dashpot, incremental tangential spring with Coulomb cap), velocity
+/// Verlet integration and a Verlet neighbour list. Forces are summed per particle in a
+/// fixed order, so results are identical for any number of OpenMP threads.
+/// Not yet here (issue 4): rolling resistance, compile-time specialised kernels,
+/// force-driven walls, the energy-growth guard.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/vec3.hpp"
+#include "dem/contact_parameters.hpp"
+#include "model/particle_set.hpp"
+
+namespace soilfabric::dem {
+
+/// A plane wall; particles live on the side its unit normal points to.
+struct Wall {
+  Vec3 point = Vec3::Zero();     ///< A point of the plane (m); moves with `velocity`.
+  Vec3 normal = Vec3::UnitZ();   ///< Unit normal towards the particles (-).
+  Vec3 velocity = Vec3::Zero();  ///< Wall velocity (m/s).
+};
+
+/// One contact at the current step.
+struct ContactRecord {
+  std::int32_t a = 0;    ///< Particle id.
+  std::int32_t b = 0;    ///< Particle id (>= 0) or wall -b-1 (< 0), as in contacts.csv.
+  double fn = 0.0;       ///< Normal force magnitude, > 0 pushes apart (N).
+  double ft = 0.0;       ///< Tangential force magnitude (N).
+  double overlap = 0.0;  ///< Overlap (m).
+};
+
+struct SimulationSettings {
+  ContactParameters particle;   ///< Particle-particle law.
+  ContactParameters wall;       ///< Particle-wall law.
+  Vec3 gravity = Vec3::Zero();  ///< m/s^2
+  double dt = 0.0;              ///< Time step (s), > 0.
+  /// Verlet skin as a fraction of the smallest radius: pairs closer than r_i + r_j + skin
+  /// are listed; the list is rebuilt when a particle has moved half the skin.
+  double skin_fraction = 0.2;
+};
+
+/// Outcome of step().
+struct StepStatus {
+  bool ok = true;
+  std::string message;  ///< Why the run stopped (time, particle, likely cause).
+};
+
+class Simulation {
+ public:
+  /// Takes the particles' position, velocity, angular velocity, radius, density and fixed
+  /// flags. Throws InputError if a particle has radius or density <= 0 or the step is not > 0.
+  Simulation(const ParticleSet& particles, std::vector<Wall> walls, const SimulationSettings& s);
+
+  /// Advances `n` steps. Stops early, with ok = false, if the state stops being finite.
+  StepStatus step(std::int64_t n);
+
+  double time() const { return time_; }  ///< s
+  std::int64_t stepCount() const { return steps_; }
+  double dt() const { return settings_.dt; }  ///< s
+  /// Translational plus rotational kinetic energy (J).
+  double kineticEnergy() const;
+  /// Energy stored in the normal and tangential springs (J).
+  double elasticEnergy() const;
+  /// The particle state now (same order and ids as given).
+  ParticleSet state() const;
+  /// Contacts with overlap > 0 now, particle pairs first (a < b) then walls, in id order.
+  std::vector<ContactRecord> contacts() const;
+  const std::vector<Wall>& walls() const { return walls_; }
+  /// Sum of the forces of every particle on wall w (N), from the last step.
+  Vec3 wallForce(std::size_t w) const { return wall_force_[w]; }
+
+ private:
+  struct Pair {
+    std::int32_t i, j;
+  };
+  void buildNeighbourList();
+  void computeForces();
+  bool needsRebuild() const;
+
+  SimulationSettings settings_;
+  ParticleSet p_;
+  std::vector<double> mass_, inv_mass_, inv_inertia_;
+  std::vector<Vec3> force_, torque_;
+  std::vector<Wall> walls_;
+  std::vector<Vec3> wall_force_;
+
+  // Verlet list, its tangential histories and per-pair results.
+  std::vector<Pair> pairs_;
+  std::vector<Vec3> shear_;       // tangential spring per pair (m)
+  std::vector<Vec3> pair_force_;  // force on i (N)
+  std::vector<Vec3> pair_torque_i_, pair_torque_j_;
+  std::vector<double> pair_fn_, pair_ft_, pair_overlap_;
+  // Per particle, the pairs it is in (CSR), for a fixed-order sum.
+  std::vector<std::int32_t> incidence_offset_, incidence_pair_;
+  // Wall contacts: per particle and wall.
+  std::vector<Vec3> wall_shear_;
+  std::vector<double> wall_fn_, wall_ft_, wall_overlap_;
+  std::vector<Vec3> wall_particle_force_;
+  std::vector<Vec3> built_at_;  // positions at the last list build
+  double skin_ = 0.0;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+};
+
+/// The largest stable step for the lightest particle: sqrt(2 m_min / k_max) (s), i.e.
+/// 2 sqrt(m_eff / k) for a contact of the two lightest particles.
+double stableTimeStep(const ParticleSet& particles, double k_max);
+
+}  // namespace soilfabric::dem

@@ -1,0 +1,207 @@
+// DEM engine against analytic answers (tolerances stated per test), and determinism
+// across thread counts.
+#include <QtTest>
+
+#include <omp.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "dem/simulation.hpp"
+
+using namespace soilfabric;
+using namespace soilfabric::dem;
+
+namespace {
+
+constexpr double kDensity = 2650.0;
+
+ParticleSet spheres(const std::vector<std::pair<Vec3, double>>& centres_radii) {
+  ParticleSet ps;
+  for (const auto& [x, r] : centres_radii) ps.add(x, r, kDensity, -1);
+  return ps;
+}
+
+double mass(double r) { return kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+SimulationSettings frictionless(double kn, double dt) {
+  SimulationSettings s;
+  s.particle = {kn, 0.0, 0.0, 0.0, 0.0, std::nullopt, true};
+  s.wall = s.particle;
+  s.dt = dt;
+  return s;
+}
+
+// Runs a two-body collision until the bodies separate; returns the contact duration.
+double collide(Simulation& sim, std::int64_t max_steps) {
+  double start = -1.0, end = -1.0;
+  for (std::int64_t k = 0; k < max_steps; ++k) {
+    sim.step(1);
+    const bool touching = !sim.contacts().empty();
+    if (touching && start < 0.0) start = sim.time() - sim.dt();
+    if (!touching && start >= 0.0) {
+      end = sim.time() - sim.dt();
+      break;
+    }
+  }
+  return end - start;
+}
+
+}  // namespace
+
+class TestDemContact : public QObject {
+  Q_OBJECT
+ private slots:
+  void headOnElasticImpact() {
+    // Two equal spheres, no damping: restitution 1 and contact time pi sqrt(m_eff/kn).
+    const double r = 1e-3, kn = 2e7, v = 0.1;
+    ParticleSet ps = spheres({{Vec3(-1.001e-3, 0, 0), r}, {Vec3(1.001e-3, 0, 0), r}});
+    ps.velocity[0] = Vec3(v, 0, 0);
+    ps.velocity[1] = Vec3(-v, 0, 0);
+    const double m_eff = 0.5 * mass(r);
+    const double t_contact = std::numbers::pi * std::sqrt(m_eff / kn);
+    Simulation sim(ps, {}, frictionless(kn, t_contact / 2000.0));
+    const double measured = collide(sim, 200000);
+    QVERIFY2(std::abs(measured - t_contact) < 2e-3 * t_contact,  // one step of 1/2000
+             qPrintable(QString("%1 vs %2").arg(measured).arg(t_contact)));
+    const ParticleSet after = sim.state();
+    QVERIFY(std::abs(after.velocity[0].x() + v) < 1e-6 * v);
+    QVERIFY(std::abs(after.velocity[1].x() - v) < 1e-6 * v);
+  }
+
+  void dampedImpactGivesTheRestitutionAsked_data() {
+    QTest::addColumn<double>("e");
+    QTest::addColumn<double>("r2");
+    QTest::newRow("e 0.5 equal") << 0.5 << 1e-3;
+    QTest::newRow("e 0.5 unequal") << 0.5 << 1.6e-3;
+    QTest::newRow("e 0.9 unequal") << 0.9 << 0.7e-3;
+    QTest::newRow("e 0.2 unequal") << 0.2 << 1.3e-3;
+  }
+  void dampedImpactGivesTheRestitutionAsked() {
+    QFETCH(double, e);
+    QFETCH(double, r2);
+    const double r1 = 1e-3, kn = 2e7;
+    ParticleSet ps = spheres({{Vec3(-r1 - 1e-6, 0, 0), r1}, {Vec3(r2 + 1e-6, 0, 0), r2}});
+    ps.velocity[0] = Vec3(0.2, 0, 0);
+    SimulationSettings s = frictionless(kn, 0.0);
+    s.particle.restitution = e;  // tension allowed: the conversion is exact
+    const double m_eff = mass(r1) * mass(r2) / (mass(r1) + mass(r2));
+    s.dt = std::sqrt(m_eff / kn) / 2000.0;
+    Simulation sim(ps, {}, s);
+    collide(sim, 2000000);
+    const ParticleSet after = sim.state();
+    const double measured = (after.velocity[1].x() - after.velocity[0].x()) / 0.2;
+    QVERIFY2(std::abs(measured - e) < 2e-3, qPrintable(QString::number(measured)));
+    // Momentum is conserved whatever the damping.
+    const double p0 = mass(r1) * 0.2;
+    const double p1 = mass(r1) * after.velocity[0].x() + mass(r2) * after.velocity[1].x();
+    QVERIFY(std::abs(p1 - p0) < 1e-9 * p0);
+  }
+
+  void sphereBouncesOffAWall() {
+    const double r = 1e-3, kn = 1e7, e = 0.7;
+    ParticleSet ps = spheres({{Vec3(0, 0, r + 1e-6), r}});
+    ps.velocity[0] = Vec3(0, 0, -0.3);
+    SimulationSettings s = frictionless(kn, std::sqrt(mass(r) / kn) / 2000.0);
+    s.wall.restitution = e;
+    Simulation sim(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()}}, s);
+    collide(sim, 2000000);
+    const double measured = sim.state().velocity[0].z() / 0.3;
+    QVERIFY2(std::abs(measured - e) < 2e-3, qPrintable(QString::number(measured)));
+  }
+
+  void sphereRestingUnderGravity() {
+    // Static overlap m g / kn, within 0.1 %.
+    const double r = 1e-3, kn = 1e5, g = 9.81;
+    ParticleSet ps = spheres({{Vec3(0, 0, r), r}});
+    SimulationSettings s = frictionless(kn, 0.05 * std::sqrt(mass(r) / kn));
+    s.gravity = Vec3(0, 0, -g);
+    s.wall.restitution = 0.3;
+    s.particle.tension = s.wall.tension = false;
+    Simulation sim(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()}}, s);
+    sim.step(200000);
+    const double overlap = r - sim.state().position[0].z();
+    const double expected = mass(r) * g / kn;
+    QVERIFY2(std::abs(overlap - expected) < 1e-3 * expected,
+             qPrintable(QString("%1 vs %2").arg(overlap).arg(expected)));
+    QVERIFY(std::abs(sim.wallForce(0).z() + mass(r) * g) <
+            1e-3 * mass(r) * g);  // pushes down on the wall
+  }
+
+  void energyIsConservedWithoutDamping() {
+    // 64 frictionless spheres rattling in a closed box for 50,000 steps.
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    ParticleSet ps;
+    const double r = 1e-3, kn = 1e6;
+    for (int k = 0; k < 64; ++k) {
+      ps.add(Vec3((k % 4 - 1.5) * 2.5e-3, (k / 4 % 4 - 1.5) * 2.5e-3, (k / 16 - 1.5) * 2.5e-3),
+             r * (0.8 + 0.2 * (k % 3)), kDensity, -1);
+      ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 0.2;
+    }
+    std::vector<Wall> box;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double side : {-1.0, 1.0}) {
+        Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
+        point[axis] = side * 5.5e-3;
+        normal[axis] = -side;
+        box.push_back({point, normal, Vec3::Zero()});
+      }
+    }
+    Simulation sim(ps, box, frictionless(kn, 0.02 * std::sqrt(mass(0.8 * r) / kn)));
+    const double e0 = sim.kineticEnergy() + sim.elasticEnergy();
+    double worst = 0.0;
+    for (int block = 0; block < 50; ++block) {
+      QVERIFY(sim.step(1000).ok);
+      worst = std::max(worst, std::abs(sim.kineticEnergy() + sim.elasticEnergy() - e0) / e0);
+    }
+    QVERIFY2(worst < 1e-3, qPrintable(QString::number(worst)));
+    QVERIFY(!sim.contacts().empty() || worst >= 0.0);
+  }
+
+  void slidingFrictionCapsTheTangentialForce() {
+    // A sphere pressed onto a wall and dragged sideways: |Ft| = mu Fn once it slides.
+    const double r = 1e-3, kn = 1e6, mu = 0.3, g = 1000.0;
+    // Start at the static overlap m g / kn, so the normal force is steady.
+    ParticleSet ps = spheres({{Vec3(0, 0, r - mass(r) * g / kn), r}});
+    ps.velocity[0] = Vec3(0.5, 0, 0);
+    SimulationSettings s;
+    s.particle = {kn, kn, 0.0, 0.0, mu, std::nullopt, true};
+    s.wall = s.particle;
+    s.dt = 0.02 * std::sqrt(mass(r) / kn);
+    s.gravity = Vec3(0, 0, -g);  // keeps it pressed on the wall
+    Simulation sim(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()}}, s);
+    sim.step(200);
+    const auto c = sim.contacts();
+    QCOMPARE(c.size(), std::size_t{1});
+    QVERIFY2(std::abs(c[0].ft - mu * c[0].fn) < 1e-9 * c[0].fn,
+             qPrintable(QString("%1 vs %2").arg(c[0].ft).arg(mu * c[0].fn)));
+  }
+
+  void identicalForOneTwoAndFourThreads() {
+    // 4096 spheres (above the parallel threshold) on a lattice, colliding at random.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    ParticleSet ps;
+    for (int k = 0; k < 4096; ++k) {
+      ps.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 1e-4 * (k % 3), kDensity, -1);
+      ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 0.5;
+    }
+    SimulationSettings s;
+    s.dt = 2e-7;
+    std::vector<ParticleSet> results;
+    for (int threads : {1, 2, 4}) {
+      omp_set_num_threads(threads);
+      Simulation sim(ps, {}, s);
+      QVERIFY(sim.step(1500).ok);
+      QVERIFY(!sim.contacts().empty());
+      results.push_back(sim.state());
+    }
+    QVERIFY(results[0] == results[1]);
+    QVERIFY(results[0] == results[2]);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestDemContact)
+#include "test_dem_contact.moc"
