@@ -5,6 +5,7 @@ add_library(soilfabric_cli_commands STATIC
   cli/scene_source.cpp
   cli/command_gsd.cpp
   cli/command_pack.cpp
+  cli/command_simulate.cpp
   cli/progress.cpp
   cli/stages.cpp
   cli/command_run.cpp

@@ -12,6 +12,7 @@ add_library(soilfabric_core STATIC
   common/number_format.cpp
   dem/contact_parameters.cpp
   dem/simulation.cpp
+  dem/time_step.cpp
   geometry/container.cpp
   gsd/grading_curve.cpp
   gsd/equal_mass_intervals.cpp

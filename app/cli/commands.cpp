@@ -21,6 +21,18 @@ const std::vector<Command>& commands() {
        "  --csv DIR  also write DIR/particles.csv and DIR/intervals.csv\n"
        "  --json     print the figures as JSON\n",
        runPackCommand},
+      {"simulate", "generic DEM on the explicit particles and walls of a scene",
+       "usage: soilfabric-cli simulate SCENE --out STATE.h5 [--csv DIR] [--trace T.csv]\n"
+       "                               [--trace-contacts C.csv]\n"
+       "  Runs the DEM on the scene's particles[] and walls[] (or, with no walls and an\n"
+       "  oedometer section, the six container walls) for time.t_end or time.steps, with\n"
+       "  time.dt (\"auto\": dt_safety sqrt(m_min/k_max)). STATE.h5 holds the final state,\n"
+       "  the contacts and the energy time series.\n"
+       "  --trace T.csv            t,id,x,y,z,vx,vy,vz,wx,wy,wz at every output time\n"
+       "  --trace-contacts C.csv   t,a,b,fn,ft,overlap at every output time (b < 0: wall -b-1)\n"
+       "  --csv DIR                DIR/particles.csv and DIR/contacts.csv of the final state\n"
+       "  Rolling resistance (contact.beta, eta) is not applied yet.\n",
+       runSimulateCommand},
       {"run", "run every available stage of the pipeline and write the results",
        "usage: soilfabric-cli run [SCENE] [--out DIR]\n"
        "  Runs the pipeline on SCENE (the built-in default scene when omitted) and writes\n"

@@ -13,6 +13,7 @@ using Args = std::vector<std::string>;
 int runGsdCommand(const Args& args);
 int runPackCommand(const Args& args);
 int runRunCommand(const Args& args);
+int runSimulateCommand(const Args& args);
 
 /// One row of the subcommand table.
 struct Command {

@@ -57,6 +57,18 @@ void writeParticlesCsv(const std::string& path, const ParticleSet& ps) {
   out.commit();
 }
 
+void writeContactsCsv(const std::string& path, const std::vector<ContactRow>& contacts) {
+  CsvOutput out(path, kContactsCsvHeader);
+  for (const ContactRow& c : contacts) {
+    std::string line = std::to_string(c.a) + "," + std::to_string(c.b);
+    appendNumber(line, c.fn);
+    appendNumber(line, c.ft);
+    appendNumber(line, c.overlap);
+    out.write(line + "\n");
+  }
+  out.commit();
+}
+
 void writeIntervalsCsv(const std::string& path, const ParticleList& list) {
   CsvOutput out(path, kIntervalsCsvHeader);
   for (const IntervalCount& c : list.intervals) {

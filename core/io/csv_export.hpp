@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gsd/particle_list.hpp"
+#include "model/contact_set.hpp"
 #include "model/particle_set.hpp"
 
 namespace soilfabric {
@@ -17,6 +18,12 @@ inline constexpr const char* kParticlesCsvHeader =
 /// Writes particles.csv: one row per particle, id = index, fabric PF / LP / empty.
 /// Throws Error on I/O failure (no partial file is left under `path`).
 void writeParticlesCsv(const std::string& path, const ParticleSet& particles);
+
+/// Header of contacts.csv.
+inline constexpr const char* kContactsCsvHeader = "a,b,fn,ft,overlap";
+
+/// Writes contacts.csv: `b >= 0` a particle id, `b < 0` wall -b-1. Throws Error on I/O failure.
+void writeContactsCsv(const std::string& path, const std::vector<ContactRow>& contacts);
 
 /// Header of intervals.csv.
 inline constexpr const char* kIntervalsCsvHeader =

@@ -110,7 +110,9 @@ Handle createFile(const std::string& path) {
   // particles) densely; the 1.6 default would refuse them.
   Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
-  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose);
+  // The root group records no modification time either (see untimedCreation).
+  Handle creation = untimedCreation(H5P_FILE_CREATE);
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, creation.get(), access.get()), H5Fclose);
   if (!file.valid()) throw Error("cannot create HDF5 file " + path);
   return file;
 }

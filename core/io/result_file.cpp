@@ -198,6 +198,66 @@ std::string readPackingReport(hid_t file, const std::string& context) {
   return text;
 }
 
+void writeContacts(hid_t file, const std::vector<ContactRow>& contacts) {
+  hdf5::Handle group = hdf5::createGroup(file, "contacts");
+  const std::size_t n = contacts.size();
+  std::vector<std::int32_t> a(n), b(n);
+  std::vector<double> fn(n), ft(n), overlap(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    a[k] = contacts[k].a;
+    b[k] = contacts[k].b;
+    fn[k] = contacts[k].fn;
+    ft[k] = contacts[k].ft;
+    overlap[k] = contacts[k].overlap;
+  }
+  hdf5::writeInt32s(group.get(), "a", a.data(), n, "particle id");
+  hdf5::writeInt32s(group.get(), "b", b.data(), n, "particle id, or wall -b-1 when < 0");
+  hdf5::writeDoubles(group.get(), "fn", fn.data(), n, 1, "N");
+  hdf5::writeDoubles(group.get(), "ft", ft.data(), n, 1, "N");
+  hdf5::writeDoubles(group.get(), "overlap", overlap.data(), n, 1, "m");
+}
+
+std::vector<ContactRow> readContacts(hid_t file, const std::string& context,
+                                     std::size_t particles) {
+  hdf5::Handle group = hdf5::openGroup(file, "contacts", context);
+  const std::string where = context + " /contacts";
+  const std::vector<std::int32_t> a = hdf5::readInt32s(group.get(), "a", hdf5::kAnyRows, where);
+  const std::size_t n = a.size();
+  const std::vector<std::int32_t> b = hdf5::readInt32s(group.get(), "b", n, where);
+  const std::vector<double> fn = hdf5::readDoubles(group.get(), "fn", n, 1, where);
+  const std::vector<double> ft = hdf5::readDoubles(group.get(), "ft", n, 1, where);
+  const std::vector<double> overlap = hdf5::readDoubles(group.get(), "overlap", n, 1, where);
+  std::vector<ContactRow> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (a[k] < 0 || static_cast<std::size_t>(a[k]) >= particles ||
+        static_cast<std::int64_t>(b[k]) >= static_cast<std::int64_t>(particles) ||
+        !std::isfinite(fn[k]) || !std::isfinite(ft[k]) || !std::isfinite(overlap[k])) {
+      throw InputError(where + ": contact " + std::to_string(k) +
+                       " names a particle that does not exist or holds non-finite values");
+    }
+    out[k] = {a[k], b[k], fn[k], ft[k], overlap[k]};
+  }
+  return out;
+}
+
+void writeTimeSeries(hid_t file, const TimeSeries& series) {
+  hdf5::Handle group = hdf5::createGroup(file, "time_series");
+  const std::size_t n = series.time.size();
+  hdf5::writeDoubles(group.get(), "time", series.time.data(), n, 1, "s");
+  hdf5::writeDoubles(group.get(), "kinetic_energy", series.kinetic_energy.data(), n, 1, "J");
+  hdf5::writeDoubles(group.get(), "elastic_energy", series.elastic_energy.data(), n, 1, "J");
+}
+
+TimeSeries readTimeSeries(hid_t file, const std::string& context) {
+  hdf5::Handle group = hdf5::openGroup(file, "time_series", context);
+  const std::string where = context + " /time_series";
+  TimeSeries s;
+  s.time = hdf5::readDoubles(group.get(), "time", hdf5::kAnyRows, 1, where);
+  s.kinetic_energy = hdf5::readDoubles(group.get(), "kinetic_energy", s.time.size(), 1, where);
+  s.elastic_energy = hdf5::readDoubles(group.get(), "elastic_energy", s.time.size(), 1, where);
+  return s;
+}
+
 }  // namespace
 
 void writeResultFile(const std::string& path, const ResultFile& result) {
@@ -215,6 +275,8 @@ void writeResultFile(const std::string& path, const ResultFile& result) {
     hdf5::writeStringAttribute(file.get(), "scene_json", result.scene_json);
     if (result.gsd) writeGsd(file.get(), *result.gsd);
     writeParticles(file.get(), result.particles);
+    if (!result.contacts.empty()) writeContacts(file.get(), result.contacts);
+    if (!result.time_series.time.empty()) writeTimeSeries(file.get(), result.time_series);
     if (!result.packing_report_json.empty())
       writePackingReport(file.get(), result.packing_report_json);
     if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
@@ -237,6 +299,10 @@ ResultFile readResultFile(const std::string& path) {
   result.scene_json = hdf5::readStringAttribute(file.get(), "scene_json", path);
   if (hdf5::exists(file.get(), "gsd")) result.gsd = readGsd(file.get(), path);
   result.particles = readParticles(file.get(), path);
+  if (hdf5::exists(file.get(), "contacts"))
+    result.contacts = readContacts(file.get(), path, result.particles.size());
+  if (hdf5::exists(file.get(), "time_series"))
+    result.time_series = readTimeSeries(file.get(), path);
   if (hdf5::exists(file.get(), "packing"))
     result.packing_report_json = readPackingReport(file.get(), path);
   return result;

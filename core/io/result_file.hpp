@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gsd/gsd_report.hpp"
+#include "model/contact_set.hpp"
 #include "model/particle_set.hpp"
 
 namespace soilfabric {
@@ -25,6 +26,8 @@ struct ResultFile {
   /// The packing report (io/packing_json.hpp) when the file holds a packed specimen;
   /// empty otherwise. Stored as /packing, its main figures also as plain attributes.
   std::string packing_report_json;
+  std::vector<ContactRow> contacts;  ///< Contacts of the final state (after a simulation).
+  TimeSeries time_series;            ///< Energy history (after a simulation).
 };
 
 /// Writes `result` to `path` atomically. Throws Error on I/O failure (any previous file at

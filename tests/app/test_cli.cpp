@@ -176,8 +176,55 @@ class TestCli : public QObject {
     QCOMPARE(runCli({"pack", scene}).exit_code, 2);  // --out is required
   }
 
+  void simulateTracesEveryOutputTime() {
+    QTemporaryDir dir;
+    // A sphere dropped onto the floor, bouncing with restitution 0.5.
+    const QString scene = writeFile(dir, "drop.json", R"({
+      "particles": [{"x": [0, 0, 0.0011], "radius": 0.001, "v": [0, 0, -0.5]}],
+      "walls": [{"point": [0, 0, 0], "normal": [0, 0, 1]}],
+      "contact": {"restitution": 0.5, "tension": true},
+      "time": {"t_end": 0.001, "output_every": 1e-4, "dt_safety": 0.01}})");
+    const CliResult r =
+        runCli({"simulate", scene, "--out", dir.filePath("s.h5"), "--trace", dir.filePath("t.csv"),
+                "--trace-contacts", dir.filePath("c.csv"), "--csv", dir.filePath("csv")});
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    QFile trace(dir.filePath("t.csv"));
+    QVERIFY(trace.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QStringList lines = QString(trace.readAll()).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.front(), QString("t,id,x,y,z,vx,vy,vz,wx,wy,wz"));
+    QCOMPARE(lines.size(), 1 + 11);  // t = 0 and ten output times, one particle
+    const double vz_end = lines.back().split(',')[7].toDouble();
+    QVERIFY2(std::abs(vz_end - 0.25) < 0.25 * 0.01,
+             qPrintable(lines.back()));  // bounced at e = 0.5
+    QFile contacts(dir.filePath("c.csv"));
+    QVERIFY(contacts.open(QIODevice::ReadOnly | QIODevice::Text));
+    QVERIFY(QString(contacts.readAll()).startsWith("t,a,b,fn,ft,overlap\n"));
+    const soilfabric::ResultFile state =
+        soilfabric::readResultFile(dir.filePath("s.h5").toStdString());
+    QCOMPARE(state.stage, std::string("simulation"));
+    QCOMPARE(state.time_series.time.size(), std::size_t{11});
+    QVERIFY(QFile::exists(dir.filePath("csv/contacts.csv")));
+  }
+
+  void simulateRefusesAnUnstableStep() {
+    QTemporaryDir dir;
+    const QString scene =
+        writeFile(dir, "fast.json", R"({"particles": [{"radius": 0.001}], "time": {"dt": 1e-3}})");
+    const CliResult r = runCli({"simulate", scene, "--out", dir.filePath("s.h5")});
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.contains("time.dt") && r.err.contains("stable limit"), qPrintable(r.err));
+    QVERIFY(!QFile::exists(dir.filePath("s.h5")));
+    const QString warned = writeFile(
+        dir, "warn.json",
+        R"({"particles": [{"radius": 0.001}], "time": {"dt": 1e-5, "steps": 10, "dt_check": "warn"}})");
+    const CliResult w = runCli({"simulate", warned, "--out", dir.filePath("w.h5")});
+    QCOMPARE(w.exit_code, 0);
+    QVERIFY(w.err.contains("warning"));
+  }
+
   void helpAndVersion() {
-    for (const QString& c : {QString("gsd"), QString("pack"), QString("run")}) {
+    for (const QString& c :
+         {QString("gsd"), QString("pack"), QString("simulate"), QString("run")}) {
       const CliResult r = runCli({c, "--help"});
       QCOMPARE(r.exit_code, 0);
       QVERIFY(r.out.contains("usage: soilfabric-cli " + c));

@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
+#include <QThread>
 #include <random>
 
 #include "common/error.hpp"
@@ -32,6 +33,14 @@ ResultFile sampleResult(std::size_t n) {
     r.particles.fabric.back() = static_cast<FabricClass>(static_cast<int>(i % 3) - 1);
     r.particles.fixed.back() = i % 5 == 0;
   }
+  for (std::int32_t k = 0; k + 1 < static_cast<std::int32_t>(n); k += 7) {
+    r.contacts.push_back({k, k % 3 == 0 ? -1 - k % 6 : k + 1, 0.1 * k, 0.01 * k, 1e-7 * k});
+  }
+  for (int k = 0; k < 5; ++k) {
+    r.time_series.time.push_back(1e-4 * k);
+    r.time_series.kinetic_energy.push_back(1e-6 / (k + 1));
+    r.time_series.elastic_energy.push_back(1e-7 * k);
+  }
   return r;
 }
 
@@ -56,6 +65,8 @@ class TestResultFile : public QObject {
     writeResultFile(path, written);
     const ResultFile back = readResultFile(path);
     QVERIFY(back.particles == written.particles);  // bitwise, every array
+    QVERIFY(back.contacts == written.contacts);
+    QVERIFY(back.time_series == written.time_series);
     QCOMPARE(back.stage, written.stage);
     QCOMPARE(back.scene_json, written.scene_json);
     QCOMPARE(QString::fromStdString(back.program_version).isEmpty(), false);
@@ -76,6 +87,8 @@ class TestResultFile : public QObject {
   void sameContentGivesSameBytes() {
     QTemporaryDir dir;
     writeResultFile(dir.filePath("a.h5").toStdString(), sampleResult(200));
+    // HDF5 records object modification times (1 s resolution) unless told not to.
+    QThread::msleep(1100);
     writeResultFile(dir.filePath("b.h5").toStdString(), sampleResult(200));
     QFile a(dir.filePath("a.h5")), b(dir.filePath("b.h5"));
     QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));

@@ -1,0 +1,185 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "cli/arguments.hpp"
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+#include "cli/scene_source.hpp"
+#include "cli/stages.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "dem/simulation.hpp"
+#include "dem/time_step.hpp"
+#include "io/atomic_file.hpp"
+#include "io/csv_export.hpp"
+#include "io/result_file.hpp"
+#include "scene/scene_writer.hpp"
+
+namespace soilfabric::cli {
+
+namespace {
+
+ParticleSet particlesOf(const Scene& scene) {
+  ParticleSet ps;
+  for (const ParticleSpec& p : scene.particles) {
+    ps.add(Vec3(p.x[0], p.x[1], p.x[2]), p.radius, p.density, -1);
+    ps.velocity.back() = Vec3(p.v[0], p.v[1], p.v[2]);
+    ps.angular_velocity.back() = Vec3(p.w[0], p.w[1], p.w[2]);
+    ps.fixed.back() = p.fixed ? 1 : 0;
+  }
+  return ps;
+}
+
+// The scene's walls; with none given and an oedometer, the six container walls.
+std::vector<dem::Wall> wallsOf(const Scene& scene) {
+  std::vector<dem::Wall> walls;
+  if (scene.walls) {
+    for (const WallSpec& w : *scene.walls) {
+      walls.push_back({Vec3(w.point[0], w.point[1], w.point[2]),
+                       Vec3(w.normal[0], w.normal[1], w.normal[2]), Vec3(w.v[0], w.v[1], w.v[2])});
+    }
+  } else if (scene.oedometer) {
+    const Vec3 half = 0.5 * scene.specimen.container.extent();
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double side : {-1.0, 1.0}) {
+        Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
+        point[axis] = side * half[axis];
+        normal[axis] = -side;
+        walls.push_back({point, normal, Vec3::Zero()});
+      }
+    }
+  }
+  return walls;
+}
+
+// A trace file written under a temporary name as the run goes, renamed at the end.
+class TraceFile {
+ public:
+  TraceFile(const std::string& path, const char* header) : atomic_(path), out_(atomic_.tempPath()) {
+    if (!out_) throw Error("cannot create " + path);
+    out_ << header << "\n";
+  }
+  std::ofstream& stream() { return out_; }
+  void commit() {
+    out_.flush();
+    if (!out_) throw Error("writing " + atomic_.tempPath() + " failed");
+    out_.close();
+    atomic_.commit();
+  }
+
+ private:
+  AtomicFileWrite atomic_;
+  std::ofstream out_;
+};
+
+void traceParticles(std::ofstream& out, double t, const ParticleSet& ps) {
+  const std::string time = formatRoundTrip(t);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    out << time << ',' << i;
+    for (const Vec3* v : {&ps.position[i], &ps.velocity[i], &ps.angular_velocity[i]}) {
+      for (int k = 0; k < 3; ++k) out << ',' << formatRoundTrip((*v)[k]);
+    }
+    out << '\n';
+  }
+}
+
+std::vector<ContactRow> contactRows(const dem::Simulation& sim) {
+  std::vector<ContactRow> rows;
+  for (const dem::ContactRecord& c : sim.contacts())
+    rows.push_back({c.a, c.b, c.fn, c.ft, c.overlap});
+  return rows;
+}
+
+void traceContacts(std::ofstream& out, double t, const std::vector<ContactRow>& contacts) {
+  const std::string time = formatRoundTrip(t);
+  for (const ContactRow& c : contacts) {
+    out << time << ',' << c.a << ',' << c.b << ',' << formatRoundTrip(c.fn) << ','
+        << formatRoundTrip(c.ft) << ',' << formatRoundTrip(c.overlap) << '\n';
+  }
+}
+
+}  // namespace
+
+int runSimulateCommand(const Args& args) {
+  const Arguments a(args, {"simulate", {"--out", "--csv", "--trace", "--trace-contacts"}, {}, 1});
+  const std::string out = a.required("--out");
+  const LoadedScene loaded = loadSceneArgument(a.positionals());
+  const Scene& scene = loaded.scene;
+  const ParticleSet initial = particlesOf(scene);
+  const dem::TimeStepChoice step =
+      dem::chooseTimeStep(initial, scene.time, dem::stiffest(scene.contact));
+  if (step.above_limit) {
+    std::fprintf(
+        stderr,
+        "simulate: warning: time.dt %s s is above the stable limit %s s (time.dt_check \"warn\")\n",
+        formatShort(step.dt).c_str(), formatShort(step.stable_limit).c_str());
+  }
+  dem::SimulationSettings settings;
+  settings.particle = dem::particleContact(scene.contact);
+  settings.wall = dem::wallContact(scene.contact);
+  settings.gravity = Vec3(scene.gravity[0], scene.gravity[1], scene.gravity[2]);
+  settings.dt = step.dt;
+  dem::Simulation sim(initial, wallsOf(scene), settings);
+
+  // Output times are whole numbers of steps; when t_end is a multiple of output_every the
+  // run ends exactly on the last output time.
+  const std::int64_t every =
+      std::max<std::int64_t>(1, std::llround(scene.time.output_every / step.dt));
+  const double outputs = scene.time.t_end / scene.time.output_every;
+  const bool whole = std::abs(outputs - std::round(outputs)) < 1e-9 * std::max(1.0, outputs);
+  const std::int64_t total_steps =
+      scene.time.steps ? *scene.time.steps
+      : whole          ? every * std::llround(outputs)
+                       : static_cast<std::int64_t>(std::llround(scene.time.t_end / step.dt));
+  std::unique_ptr<TraceFile> trace, trace_contacts;
+  if (auto path = a.value("--trace"))
+    trace = std::make_unique<TraceFile>(*path, "t,id,x,y,z,vx,vy,vz,wx,wy,wz");
+  if (auto path = a.value("--trace-contacts"))
+    trace_contacts = std::make_unique<TraceFile>(*path, "t,a,b,fn,ft,overlap");
+
+  ResultFile result;
+  result.stage = "simulation";
+  result.scene_json = dumpScene(scene);
+  const auto record = [&] {
+    result.time_series.time.push_back(sim.time());
+    result.time_series.kinetic_energy.push_back(sim.kineticEnergy());
+    result.time_series.elastic_energy.push_back(sim.elasticEnergy());
+    if (trace) traceParticles(trace->stream(), sim.time(), sim.state());
+    if (trace_contacts) traceContacts(trace_contacts->stream(), sim.time(), contactRows(sim));
+  };
+  std::fprintf(stderr, "simulate: %zu particles, %zu walls, dt %s s (%s), %lld steps\n",
+               initial.size(), sim.walls().size(), formatShort(step.dt).c_str(),
+               step.automatic ? "auto" : "given", static_cast<long long>(total_steps));
+  Progress progress("simulate");
+  record();
+  for (std::int64_t done = 0; done < total_steps;) {
+    const std::int64_t chunk = std::min(every, total_steps - done);
+    const dem::StepStatus status = sim.step(chunk);
+    done += chunk;
+    if (!status.ok) {
+      throw Error(status.message);  // nothing is written: no garbage under the output names
+    }
+    record();
+    progress.update(
+        static_cast<double>(done) / static_cast<double>(std::max<std::int64_t>(total_steps, 1)),
+        "t = " + formatShort(sim.time()) + " s");
+  }
+  progress.finish("t = " + formatShort(sim.time()) + " s, kinetic energy " +
+                  formatShort(sim.kineticEnergy()) + " J");
+  result.particles = sim.state();
+  result.contacts = contactRows(sim);
+  writeResultFile(out, result);
+  if (trace) trace->commit();
+  if (trace_contacts) trace_contacts->commit();
+  if (auto dir = a.value("--csv")) {
+    ensureDirectory(*dir);
+    writeParticlesCsv((std::filesystem::path(*dir) / "particles.csv").string(), result.particles);
+    writeContactsCsv((std::filesystem::path(*dir) / "contacts.csv").string(), result.contacts);
+  }
+  return 0;
+}
+
+}  // namespace soilfabric::cli
