@@ -6,3 +6,6 @@ target_compile_definitions(bench_particle_list PRIVATE SOILFABRIC_SOURCE_DIR="${
 
 add_executable(bench_packing bench_packing.cpp)
 target_link_libraries(bench_packing PRIVATE soilfabric_core soilfabric_warnings)
+
+add_executable(bench_dem bench_dem.cpp)
+target_link_libraries(bench_dem PRIVATE soilfabric_core soilfabric_warnings)

@@ -170,10 +170,12 @@ void Simulation::buildNeighbourList() {
 
 bool Simulation::needsRebuild() const {
   const double limit = 0.25 * skin_ * skin_;  // half the skin, squared
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    if ((p_.position[i] - built_at_[i]).squaredNorm() > limit) return true;
-  }
-  return false;
+  const std::size_t n = p_.size();
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n > kParallelFrom)
+  for (std::size_t i = 0; i < n; ++i)
+    worst = std::max(worst, (p_.position[i] - built_at_[i]).squaredNorm());
+  return worst > limit;
 }
 
 void Simulation::computeForces() {
@@ -264,6 +266,7 @@ StepStatus Simulation::step(std::int64_t count) {
   const double dt = settings_.dt;
   const std::size_t n = p_.size();
   for (std::int64_t s = 0; s < count; ++s) {
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
     for (std::size_t i = 0; i < n; ++i) {
       p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
       p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
@@ -272,6 +275,7 @@ StepStatus Simulation::step(std::int64_t count) {
     for (Wall& w : walls_) w.point += dt * w.velocity;
     if (needsRebuild()) buildNeighbourList();
     computeForces();
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
     for (std::size_t i = 0; i < n; ++i) {
       p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
       p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
