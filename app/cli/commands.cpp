@@ -31,7 +31,8 @@ const std::vector<Command>& commands() {
        "  --trace T.csv            t,id,x,y,z,vx,vy,vz,wx,wy,wz at every output time\n"
        "  --trace-contacts C.csv   t,a,b,fn,ft,overlap at every output time (b < 0: wall -b-1)\n"
        "  --csv DIR                DIR/particles.csv and DIR/contacts.csv of the final state\n"
-       "  Rolling resistance (contact.beta, eta) is not applied yet.\n",
+       "  Contact law: linear spring-dashpot, Coulomb-capped tangential spring, rolling\n"
+       "  resistance (contact.beta, contact.eta; beta 0 turns it off).\n",
        runSimulateCommand},
       {"run", "run every available stage of the pipeline and write the results",
        "usage: soilfabric-cli run [SCENE] [--out DIR]\n"

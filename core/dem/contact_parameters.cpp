@@ -6,7 +6,7 @@
 namespace soilfabric::dem {
 
 ContactParameters particleContact(const ContactSection& c) {
-  return {c.kn, c.kt, c.gn, c.gt, c.mu, c.restitution, c.tension};
+  return {c.kn, c.kt, c.gn, c.gt, c.mu, c.restitution, c.tension, c.beta, c.eta};
 }
 
 ContactParameters wallContact(const ContactSection& c) {

@@ -17,6 +17,8 @@ struct ContactParameters {
   double mu = 0.5;    ///< Coulomb friction coefficient (-).
   std::optional<double> restitution;  ///< Replaces gn pair by pair when set (-).
   bool tension = false;               ///< Whether the damped normal force may pull.
+  double beta = 0.12;  ///< Rolling stiffness factor, Kr = beta Kt (-); 0 turns rolling off.
+  double eta = 1.0;    ///< Rolling moment cap factor, eta mu |Fn| R_eff (-).
 };
 
 /// Particle-particle parameters of a scene.

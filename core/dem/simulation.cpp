@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "dem/rolling_resistance.hpp"
 #include "packing/sphere_grid.hpp"
 
 namespace soilfabric::dem {
@@ -94,6 +95,7 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
   torque_.assign(n, Vec3::Zero());
   wall_force_.assign(walls_.size(), Vec3::Zero());
   wall_shear_.assign(n * walls_.size(), Vec3::Zero());
+  wall_rolling_.assign(n * walls_.size(), Vec3::Zero());
   wall_fn_.assign(n * walls_.size(), 0.0);
   wall_ft_.assign(n * walls_.size(), 0.0);
   wall_overlap_.assign(n * walls_.size(), 0.0);
@@ -132,17 +134,20 @@ void Simulation::buildNeighbourList() {
               [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
   }
   // Carry tangential springs over from the old list (both sorted: one merge).
-  std::vector<Vec3> shear(pairs.size(), Vec3::Zero());
+  std::vector<Vec3> shear(pairs.size(), Vec3::Zero()), rolling(pairs.size(), Vec3::Zero());
   std::size_t old = 0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     while (old < pairs_.size() && (pairs_[old].i < pairs[k].i ||
                                    (pairs_[old].i == pairs[k].i && pairs_[old].j < pairs[k].j)))
       ++old;
-    if (old < pairs_.size() && pairs_[old].i == pairs[k].i && pairs_[old].j == pairs[k].j)
+    if (old < pairs_.size() && pairs_[old].i == pairs[k].i && pairs_[old].j == pairs[k].j) {
       shear[k] = shear_[old];
+      rolling[k] = rolling_[old];
+    }
   }
   pairs_ = std::move(pairs);
   shear_ = std::move(shear);
+  rolling_ = std::move(rolling);
   const std::size_t m = pairs_.size();
   pair_force_.assign(m, Vec3::Zero());
   pair_torque_i_.assign(m, Vec3::Zero());
@@ -193,6 +198,7 @@ void Simulation::computeForces() {
     const double overlap = p_.radius[i] + p_.radius[j] - distance;
     if (overlap <= 0.0 || distance <= 0.0) {
       shear_[kk].setZero();
+      rolling_[kk].setZero();
       pair_force_[kk].setZero();
       pair_torque_i_[kk].setZero();
       pair_torque_j_[kk].setZero();
@@ -208,8 +214,14 @@ void Simulation::computeForces() {
         linearContact(normal, overlap, v_rel, m_eff, normalDamping(pp, m_eff), pp, dt, shear_[kk]);
     const Vec3 tangential = c.force - c.fn * normal;
     pair_force_[kk] = c.force;
-    pair_torque_i_[kk] = arm_i.cross(tangential);
-    pair_torque_j_[kk] = arm_j.cross(-tangential);
+    Vec3 rolling_moment = Vec3::Zero();
+    if (pp.beta > 0.0) {
+      const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
+      rolling_moment = rollingMoment(normal, p_.angular_velocity[i] - p_.angular_velocity[j], r_eff,
+                                     c.fn, pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
+    }
+    pair_torque_i_[kk] = arm_i.cross(tangential) + rolling_moment;
+    pair_torque_j_[kk] = arm_j.cross(-tangential) - rolling_moment;
     pair_fn_[kk] = c.fn;
     pair_ft_[kk] = c.ft;
     pair_overlap_[kk] = overlap;
@@ -237,6 +249,7 @@ void Simulation::computeForces() {
       const double overlap = p_.radius[i] - (p_.position[i] - wall.point).dot(wall.normal);
       if (overlap <= 0.0) {
         wall_shear_[slot].setZero();
+        wall_rolling_[slot].setZero();
         wall_fn_[slot] = wall_ft_[slot] = wall_overlap_[slot] = 0.0;
         wall_particle_force_[slot].setZero();
         continue;
@@ -247,6 +260,10 @@ void Simulation::computeForces() {
                                            normalDamping(wp, mass_[i]), wp, dt, wall_shear_[slot]);
       f += c.force;
       t += arm.cross(c.force - c.fn * wall.normal);
+      if (wp.beta > 0.0) {
+        t += rollingMoment(wall.normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
+                           wp.eta * wp.mu, dt, wall_rolling_[slot]);
+      }
       wall_fn_[slot] = c.fn;
       wall_ft_[slot] = c.ft;
       wall_overlap_[slot] = overlap;

@@ -4,8 +4,8 @@
 /// (normal spring-dashpot, incremental tangential spring with Coulomb cap), velocity
 /// Verlet integration and a Verlet neighbour list. Forces are summed per particle in a
 /// fixed order, so results are identical for any number of OpenMP threads.
-/// Not yet here (issue 4): rolling resistance, compile-time specialised kernels,
-/// force-driven walls, the energy-growth guard.
+/// Rolling resistance as in rolling_resistance.hpp. Not yet here (issue 4): compile-time
+/// specialised kernels, force-driven walls, the energy-growth guard.
 
 #include <cstdint>
 #include <string>
@@ -91,13 +91,14 @@ class Simulation {
   // Verlet list, its tangential histories and per-pair results.
   std::vector<Pair> pairs_;
   std::vector<Vec3> shear_;       // tangential spring per pair (m)
+  std::vector<Vec3> rolling_;     // rolling spring per pair (m)
   std::vector<Vec3> pair_force_;  // force on i (N)
   std::vector<Vec3> pair_torque_i_, pair_torque_j_;
   std::vector<double> pair_fn_, pair_ft_, pair_overlap_;
   // Per particle, the pairs it is in (CSR), for a fixed-order sum.
   std::vector<std::int32_t> incidence_offset_, incidence_pair_;
   // Wall contacts: per particle and wall.
-  std::vector<Vec3> wall_shear_;
+  std::vector<Vec3> wall_shear_, wall_rolling_;
   std::vector<double> wall_fn_, wall_ft_, wall_overlap_;
   std::vector<Vec3> wall_particle_force_;
   std::vector<Vec3> built_at_;  // positions at the last list build

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "dem/rolling_resistance.hpp"
 #include "dem/simulation.hpp"
 
 using namespace soilfabric;
@@ -177,6 +178,54 @@ class TestDemContact : public QObject {
     QCOMPARE(c.size(), std::size_t{1});
     QVERIFY2(std::abs(c[0].ft - mu * c[0].fn) < 1e-9 * c[0].fn,
              qPrintable(QString("%1 vs %2").arg(c[0].ft).arg(mu * c[0].fn)));
+  }
+
+  void rollingMomentGrowsThenCapsAtEtaMuFnR() {
+    // Contact normal z, the first body spinning about x relative to the second.
+    const Vec3 n = Vec3::UnitZ(), omega(10.0, 0, 0);
+    const double r_eff = 5e-4, fn = 2.0, kr = 0.12 * 2e7, eta_mu = 1.0 * 0.5, dt = 1e-7;
+    Vec3 rolling = Vec3::Zero();
+    const Vec3 first = rollingMoment(n, omega, r_eff, fn, kr, eta_mu, dt, rolling);
+    // Elastic stage: M = -kr r_eff^2 omega_t dt after one step, opposing the spin.
+    QVERIFY((first - (-kr * r_eff * r_eff * dt * omega)).norm() < 1e-12 * first.norm());
+    Vec3 m = first;
+    for (int k = 0; k < 100000; ++k)
+      m = rollingMoment(n, omega, r_eff, fn, kr, eta_mu, dt, rolling);
+    const double cap = eta_mu * fn * r_eff;
+    QVERIFY2(std::abs(m.norm() - cap) < 1e-12 * cap,
+             qPrintable(QString("%1 vs %2").arg(m.norm()).arg(cap)));
+    QVERIFY(m.dot(omega) < 0.0);
+    // A spin about the normal is twisting, not rolling: no moment.
+    Vec3 twist = Vec3::Zero();
+    QVERIFY(rollingMoment(n, Vec3(0, 0, 50.0), r_eff, fn, kr, eta_mu, dt, twist).norm() == 0.0);
+  }
+
+  void rollingResistanceStopsARollingSphere() {
+    // A sphere rolling on the floor under gravity keeps its speed without rolling
+    // resistance; with it, the capped moment eta mu m g r decelerates it at
+    // a = eta mu g / (1 + 2/5) (moment over r (m + I / r^2)), once the rolling spring is
+    // saturated (a few microseconds here).
+    const double r = 1e-3, kn = 1e6, g = 9.81;
+    const auto final_speed = [&](double beta) {
+      ParticleSet ps = spheres({{Vec3(0, 0, r - mass(r) * g / kn), r}});
+      ps.velocity[0] = Vec3(0.05, 0, 0);
+      ps.angular_velocity[0] = Vec3(0, 0.05 / r, 0);  // rolling without slip
+      SimulationSettings s;
+      s.particle = {kn, kn, 0.0, 0.0, 0.5, std::nullopt, false, beta, 1.0};
+      s.wall = s.particle;
+      s.wall.gn = 1e3;
+      s.gravity = Vec3(0, 0, -g);
+      s.dt = 0.02 * std::sqrt(mass(r) / kn);
+      Simulation sim(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()}}, s);
+      sim.step(100000);
+      return std::pair{sim.state().velocity[0].x(), sim.time()};
+    };
+    const double free_roll = final_speed(0.0).first;
+    QVERIFY2(std::abs(free_roll - 0.05) < 1e-3 * 0.05, qPrintable(QString::number(free_roll)));
+    const auto [resisted, t] = final_speed(0.12);
+    const double expected = 0.05 - 1.0 * 0.5 * g / 1.4 * t;
+    QVERIFY2(std::abs(resisted - expected) < 0.02 * expected,
+             qPrintable(QString("%1 vs %2").arg(resisted).arg(expected)));
   }
 
   void identicalForOneTwoAndFourThreads() {
