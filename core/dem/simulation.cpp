@@ -102,6 +102,15 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
   wall_particle_force_.assign(n * walls_.size(), Vec3::Zero());
   buildNeighbourList();
   computeForces();
+  energy_start_ = totalEnergy();
+}
+
+double Simulation::totalEnergy() const {
+  double potential = 0.0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.fixed[i] == 0) potential -= mass_[i] * settings_.gravity.dot(p_.position[i]);
+  }
+  return kineticEnergy() + elasticEnergy() + potential;
 }
 
 void Simulation::buildNeighbourList() {
@@ -289,9 +298,15 @@ StepStatus Simulation::step(std::int64_t count) {
       p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
       p_.position[i] += dt * p_.velocity[i];
     }
+    wall_force_before_ = wall_force_;
     for (Wall& w : walls_) w.point += dt * w.velocity;
     if (needsRebuild()) buildNeighbourList();
     computeForces();
+    // Work of the moving walls on the particles over the step (trapezoid rule: exact
+    // for a force growing linearly, as when a wall first touches a particle).
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      wall_work_ -= 0.5 * (wall_force_before_[w] + wall_force_[w]).dot(walls_[w].velocity) * dt;
+    }
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
     for (std::size_t i = 0; i < n; ++i) {
       p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
@@ -307,6 +322,16 @@ StepStatus Simulation::step(std::int64_t count) {
                              "): the time step is likely too large for the stiffness, or "
                              "the particles started overlapping deeply"};
         }
+      }
+      // Damping only removes energy; growth beyond the work put in is an instability.
+      const double energy = totalEnergy();
+      const double allowed = 1.5 * (std::abs(energy_start_) + std::abs(wall_work_)) + 1e-30;
+      if (energy - energy_start_ - wall_work_ > allowed) {
+        return {false,
+                "energy grew from " + formatShort(energy_start_) + " J to " + formatShort(energy) +
+                    " J without matching work input by t = " + formatShort(time_) + " s (step " +
+                    std::to_string(steps_) + "): the time step " + formatShort(dt) +
+                    " s is likely above the stable limit, or particles overlap deeply"};
       }
     }
   }

@@ -4,8 +4,9 @@
 /// (normal spring-dashpot, incremental tangential spring with Coulomb cap), velocity
 /// Verlet integration and a Verlet neighbour list. Forces are summed per particle in a
 /// fixed order, so results are identical for any number of OpenMP threads.
-/// Rolling resistance as in rolling_resistance.hpp. Not yet here (issue 4): compile-time
-/// specialised kernels, force-driven walls, the energy-growth guard.
+/// Rolling resistance as in rolling_resistance.hpp. A guard stops the run when the state
+/// stops being finite or the energy grows beyond the work put in (gravity, moving walls).
+/// Not yet here (issue 4): compile-time specialised kernels, force-driven walls.
 
 #include <cstdint>
 #include <string>
@@ -55,7 +56,9 @@ class Simulation {
   /// flags. Throws InputError if a particle has radius or density <= 0 or the step is not > 0.
   Simulation(const ParticleSet& particles, std::vector<Wall> walls, const SimulationSettings& s);
 
-  /// Advances `n` steps. Stops early, with ok = false, if the state stops being finite.
+  /// Advances `n` steps. Stops early, with ok = false, if the state stops being finite or
+  /// the total energy (kinetic, elastic, gravitational) exceeds 1.5 times its start plus
+  /// the work done by moving walls: a numerical instability, not physics.
   StepStatus step(std::int64_t n);
 
   double time() const { return time_; }  ///< s
@@ -103,6 +106,10 @@ class Simulation {
   std::vector<Vec3> wall_particle_force_;
   std::vector<Vec3> built_at_;  // positions at the last list build
   double skin_ = 0.0;
+  double totalEnergy() const;            // kinetic + elastic + gravitational potential (J)
+  double energy_start_ = 0.0;            // totalEnergy() at the start (J)
+  double wall_work_ = 0.0;               // work done on the particles by moving walls (J)
+  std::vector<Vec3> wall_force_before_;  // wall forces of the previous step (N)
   double time_ = 0.0;
   std::int64_t steps_ = 0;
 };

@@ -228,6 +228,42 @@ class TestDemContact : public QObject {
              qPrintable(QString("%1 vs %2").arg(resisted).arg(expected)));
   }
 
+  void unstableStepIsStoppedWithAReason() {
+    // 1.5 times the stable limit: the contact spring blows up; the guard must stop it.
+    const double r = 1e-3, kn = 2e7;
+    ParticleSet ps = spheres({{Vec3(-1.001e-3, 0, 0), r}, {Vec3(1.001e-3, 0, 0), r}});
+    ps.velocity[0] = Vec3(0.1, 0, 0);
+    ps.velocity[1] = Vec3(-0.1, 0, 0);
+    const double limit = stableTimeStep(ps, kn);
+    Simulation stable(ps, {}, frictionless(kn, 0.9 * limit));
+    QVERIFY(stable.step(20000).ok);
+    Simulation sim(ps, {}, frictionless(kn, 1.5 * limit));
+    const StepStatus status = sim.step(20000);
+    QVERIFY(!status.ok);
+    QVERIFY2(QString::fromStdString(status.message).contains("time step"), status.message.c_str());
+    QVERIFY(sim.stepCount() < 20000);
+  }
+
+  void movingWallWorkIsNotMistakenForInstability() {
+    // A piston squeezes a column of two spheres onto the floor: energy rises by the
+    // piston's work only, and the forces balance along the column.
+    const double r = 1e-3, kn = 2e7;
+    ParticleSet ps = spheres({{Vec3(0, 0, r), r}, {Vec3(0, 0, 3 * r), r}});
+    SimulationSettings s = frictionless(kn, 0.05 * std::sqrt(mass(r) / kn));
+    s.particle.gn = s.wall.gn = 2e4;
+    const std::vector<Wall> walls = {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()},
+                                     Wall{Vec3(0, 0, 4.05e-3), -Vec3::UnitZ(), Vec3(0, 0, -0.05)}};
+    Simulation sim(ps, walls, s);
+    const StepStatus status = sim.step(static_cast<std::int64_t>(4e-3 / s.dt));
+    QVERIFY2(status.ok, status.message.c_str());
+    const auto contacts = sim.contacts();
+    QCOMPARE(contacts.size(), std::size_t{3});
+    for (const ContactRecord& c : contacts) {
+      QVERIFY(std::abs(c.fn - contacts[0].fn) < 0.05 * contacts[0].fn);  // quasi-static column
+    }
+    QVERIFY(std::abs(sim.wallForce(0).z() + contacts[0].fn) < 0.05 * contacts[0].fn);
+  }
+
   void identicalForOneTwoAndFourThreads() {
     // 4096 spheres (above the parallel threshold) on a lattice, colliding at random.
     std::mt19937_64 rng(11);
