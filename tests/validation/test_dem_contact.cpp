@@ -264,6 +264,36 @@ class TestDemContact : public QObject {
     QVERIFY(std::abs(sim.wallForce(0).z() + contacts[0].fn) < 0.05 * contacts[0].fn);
   }
 
+  void obliqueImpactSlidingVersusSticking() {
+    // A sphere hits the floor obliquely (tangential damping off, no tension). Sliding
+    // throughout, the tangential impulse is mu times the normal one: dv_t = -mu dv_n and
+    // dw = 5/2 mu dv_n / r. Sticking (small v_t) takes less than that impulse.
+    const double r = 1e-3, kn = 1e7, e = 0.5, mu = 0.1, vn = 0.1;
+    const auto impact = [&](double vt) {
+      ParticleSet ps = spheres({{Vec3(0, 0, r + 1e-7), r}});
+      ps.velocity[0] = Vec3(vt, 0, -vn);
+      SimulationSettings s;
+      s.particle = {kn, kn, 0.0, 0.0, mu, e, false, 0.0, 1.0};
+      s.wall = s.particle;
+      s.dt = std::sqrt(mass(r) / kn) / 2000.0;
+      Simulation sim(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero()}}, s);
+      collide(sim, 4000000);
+      return sim.state();
+    };
+    const ParticleSet slid = impact(1.0);
+    const double impulse = mu * (vn + slid.velocity[0].z());  // mu times the normal dv
+    QVERIFY2(std::abs((1.0 - slid.velocity[0].x()) - impulse) < 0.01 * impulse,
+             qPrintable(QString::number(1.0 - slid.velocity[0].x())));
+    QVERIFY(std::abs(std::abs(slid.angular_velocity[0].y()) - 2.5 * impulse / r) <
+            0.01 * 2.5 * impulse / r);
+    const ParticleSet stuck = impact(0.002);
+    QVERIFY(std::abs(0.002 - stuck.velocity[0].x()) < 0.999 * impulse);
+    QVERIFY(std::abs(stuck.velocity[0].z() - slid.velocity[0].z()) <
+            1e-3 * vn);  // normal part unchanged
+    // Without tension the damped force never pulls at the end: the rebound is a bit above e.
+    QVERIFY(slid.velocity[0].z() > e * vn && slid.velocity[0].z() < 1.2 * e * vn);
+  }
+
   void identicalForOneTwoAndFourThreads() {
     // 4096 spheres (above the parallel threshold) on a lattice, colliding at random.
     std::mt19937_64 rng(11);
