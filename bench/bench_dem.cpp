@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "dem/container_walls.hpp"
 #include "dem/simulation.hpp"
 #include "dem/time_step.hpp"
 #include "gsd/gsd_report.hpp"
@@ -24,30 +25,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_dem PRESET.json PARTICLES STEPS\n");
     return 2;
   }
-  Scene scene = loadScene(argv[1]);
-  const double target = std::atof(argv[2]);
+  Scene scene = bench::sceneWithParticles(argv[1], std::atof(argv[2]));
   const long steps = std::atol(argv[3]);
-  const double edge0 = scene.specimen.container.extent().x();
-  const auto count0 =
-      static_cast<double>(makeGsdReport(scene.gsd, scene.specimen).list.total_count);
-  const double edge = edge0 * std::cbrt(target / count0);
-  scene.specimen.container = Container::box(Vec3(edge, edge, edge));
   const GsdReport gsd = makeGsdReport(scene.gsd, scene.specimen);
   PackingOptions options;
   options.arrangement = Arrangement::Discrete;
   const PackingResult packed = packSpecimen(gsd.list, scene.specimen.container, 2650.0, options);
   const Container box = specimenContainer(packed, scene.specimen.container);
 
-  std::vector<dem::Wall> walls;
-  const Vec3 half = 0.5 * box.extent();
-  for (int axis = 0; axis < 3; ++axis) {
-    for (double side : {-1.0, 1.0}) {
-      Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
-      point[axis] = side * half[axis];
-      normal[axis] = -side;
-      walls.push_back({point, normal, Vec3::Zero()});
-    }
-  }
+  std::vector<dem::Wall> walls = dem::containerWalls(box);
   walls.back().velocity = Vec3(0, 0, -0.01);  // the top wall as a slow piston
   dem::SimulationSettings settings;
   settings.particle = dem::particleContact(scene.contact);

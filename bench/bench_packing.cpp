@@ -20,20 +20,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_packing PRESET.json PARTICLES ARRANGEMENT FILL [RUNS]\n");
     return 2;
   }
-  Scene scene = loadScene(argv[1]);
-  const double target = std::atof(argv[2]);
+  Scene scene = bench::sceneWithParticles(argv[1], std::atof(argv[2]));
   PackingOptions options;
   options.arrangement =
       std::string(argv[3]) == "discrete" ? Arrangement::Discrete : Arrangement::LayerWise;
   options.fill = std::string(argv[4]) == "original" ? PackingFill::Original : PackingFill::Complete;
   const int runs = argc > 5 ? std::atoi(argv[5]) : 1;
 
-  // Scale the cube so the list has about PARTICLES particles.
-  const double edge0 = scene.specimen.container.extent().x();
-  const auto count0 =
-      static_cast<double>(makeGsdReport(scene.gsd, scene.specimen).list.total_count);
-  const double edge = edge0 * std::cbrt(target / count0);
-  scene.specimen.container = Container::box(Vec3(edge, edge, edge));
   const GsdReport gsd = makeGsdReport(scene.gsd, scene.specimen);
 
   PackingResult result;

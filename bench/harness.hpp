@@ -4,12 +4,32 @@
 
 #include <sys/resource.h>
 
+#include <cmath>
+#include <string>
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
 #include <vector>
 
+#include "gsd/gsd_report.hpp"
+#include "scene/scene_reader.hpp"
+
 namespace soilfabric::bench {
+
+/// The scene at `path` with its container scaled (same shape) so that its particle list
+/// has about `particles` particles.
+inline Scene sceneWithParticles(const std::string& path, double particles) {
+  Scene scene = loadScene(path);
+  const double count =
+      static_cast<double>(makeGsdReport(scene.gsd, scene.specimen).list.total_count);
+  const double scale = std::cbrt(particles / count);
+  const Vec3 extent = scene.specimen.container.extent() * scale;
+  scene.specimen.container = scene.specimen.container.shape() == Container::Shape::Box
+                                 ? Container::box(extent)
+                                 : Container::cylinder(extent.x(), extent.z());
+  return scene;
+}
 
 struct Timing {
   double median_s = 0.0;

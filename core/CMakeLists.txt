@@ -11,6 +11,7 @@ add_library(soilfabric_core STATIC
   common/error.cpp
   common/number_format.cpp
   dem/contact_parameters.cpp
+  dem/container_walls.cpp
   dem/simulation.cpp
   dem/time_step.cpp
   geometry/container.cpp

@@ -11,6 +11,7 @@
 #include "cli/stages.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "dem/container_walls.hpp"
 #include "dem/simulation.hpp"
 #include "dem/time_step.hpp"
 #include "io/atomic_file.hpp"
@@ -42,15 +43,7 @@ std::vector<dem::Wall> wallsOf(const Scene& scene) {
                        Vec3(w.normal[0], w.normal[1], w.normal[2]), Vec3(w.v[0], w.v[1], w.v[2])});
     }
   } else if (scene.oedometer) {
-    const Vec3 half = 0.5 * scene.specimen.container.extent();
-    for (int axis = 0; axis < 3; ++axis) {
-      for (double side : {-1.0, 1.0}) {
-        Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
-        point[axis] = side * half[axis];
-        normal[axis] = -side;
-        walls.push_back({point, normal, Vec3::Zero()});
-      }
-    }
+    walls = dem::containerWalls(scene.specimen.container);
   }
   return walls;
 }
