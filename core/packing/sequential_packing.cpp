@@ -213,14 +213,12 @@ class Packer {
   }
 
   // The centre of a sphere of radius r on `face`, on the side away from its apex.
-  bool candidate(const std::array<std::int32_t, 3>& v, std::int32_t apex, double r, Vec3& out,
-                 TrilaterationStatus& status) const {
+  bool candidate(const std::array<std::int32_t, 3>& v, std::int32_t apex, double r,
+                 Vec3& out) const {
     std::array<Vec3, 2> solutions;
     if (tangentCentres({obstacle(v[0]), obstacle(v[1]), obstacle(v[2])}, r, solutions) == 0) {
-      status = TrilaterationStatus::NoSolution;
       return false;
     }
-    status = TrilaterationStatus::TwoSolutions;
     out = awayFrom(apex, solutions);
     return true;
   }
@@ -401,9 +399,8 @@ class Packer {
   bool tryFiner(const Face& f, int from, std::int32_t blocker) {
     for (int k = largestRemaining(from); k != kNone; k = largestRemaining(k + 1)) {
       Vec3 p;
-      TrilaterationStatus status;
       const double r = radius_[static_cast<std::size_t>(k)];
-      if (!candidate(f.v, f.apex, r, p, status)) {
+      if (!candidate(f.v, f.apex, r, p)) {
         // Finer spheres only fall through the gap more easily: go to the constriction.
         break;
       }
@@ -440,10 +437,9 @@ class Packer {
     if (k == kNone) return false;
     ++result_.faces_tried;
     Vec3 p;
-    TrilaterationStatus status;
     const double r = radius_[static_cast<std::size_t>(k)];
     std::int32_t blocker = kNone;
-    if (candidate(f.v, f.apex, r, p, status)) {
+    if (candidate(f.v, f.apex, r, p)) {
       if (!inLayerWiseSkin(p, r)) return false;
       const Check c = check(p, r);
       if (c.blockers > 0) blocker = c.blocker;
