@@ -1,6 +1,7 @@
 #include "dem/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -73,10 +74,6 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
     throw InputError::field("time.dt", formatShort(s.dt), "must be a time step > 0 s");
   }
   const std::size_t n = p_.size();
-  mass_.resize(n);
-  inv_mass_.resize(n);
-  inv_inertia_.resize(n);
-  double r_min = std::numeric_limits<double>::max();
   for (std::size_t i = 0; i < n; ++i) {
     if (!(p_.radius[i] > 0.0) || !(p_.density[i] > 0.0) || !p_.position[i].allFinite()) {
       throw InputError::field("particles[" + std::to_string(i) + "]",
@@ -84,6 +81,13 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
                                   formatShort(p_.density[i]) + " kg/m^3",
                               "radius and density must be > 0 and the position finite");
     }
+  }
+  orderByCell();
+  mass_.resize(n);
+  inv_mass_.resize(n);
+  inv_inertia_.resize(n);
+  double r_min = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < n; ++i) {
     mass_[i] = p_.mass(i);
     const bool fixed = p_.fixed[i] != 0;
     inv_mass_[i] = fixed ? 0.0 : 1.0 / mass_[i];
@@ -103,6 +107,39 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
   buildNeighbourList();
   computeForces();
   energy_start_ = totalEnergy();
+}
+
+// Neighbours in space become neighbours in memory: particles sorted by the cell (one
+// largest diameter wide) they start in, z slowest. Ids are kept in id_of_.
+void Simulation::orderByCell() {
+  const std::size_t n = p_.size();
+  id_of_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) id_of_[i] = static_cast<std::int32_t>(i);
+  if (n < 2) return;
+  Vec3 lo = p_.position[0];
+  for (const Vec3& x : p_.position) lo = lo.cwiseMin(x);
+  const double cell = 2.0 * *std::max_element(p_.radius.begin(), p_.radius.end());
+  std::vector<std::array<std::int64_t, 3>> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 c = (p_.position[i] - lo) / cell;
+    key[i] = {static_cast<std::int64_t>(c.z()), static_cast<std::int64_t>(c.y()),
+              static_cast<std::int64_t>(c.x())};
+  }
+  std::stable_sort(id_of_.begin(), id_of_.end(), [&](std::int32_t a, std::int32_t b) {
+    return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+  });
+  const auto permute = [&](auto& values) {
+    auto copy = values;
+    for (std::size_t i = 0; i < n; ++i) values[i] = copy[static_cast<std::size_t>(id_of_[i])];
+  };
+  permute(p_.position);
+  permute(p_.velocity);
+  permute(p_.angular_velocity);
+  permute(p_.radius);
+  permute(p_.density);
+  permute(p_.interval);
+  permute(p_.fabric);
+  permute(p_.fixed);
 }
 
 double Simulation::totalEnergy() const {
@@ -317,8 +354,9 @@ StepStatus Simulation::step(std::int64_t count) {
     if (steps_ % kFiniteCheckEvery == 0 || s + 1 == count) {
       for (std::size_t i = 0; i < n; ++i) {
         if (!p_.position[i].allFinite() || !p_.velocity[i].allFinite()) {
-          return {false, "state of particle " + std::to_string(i) + " is not finite at t = " +
-                             formatShort(time_) + " s (step " + std::to_string(steps_) +
+          return {false, "state of particle " + std::to_string(id_of_[i]) +
+                             " is not finite at t = " + formatShort(time_) + " s (step " +
+                             std::to_string(steps_) +
                              "): the time step is likely too large for the stiffness, or "
                              "the particles started overlapping deeply"};
         }
@@ -362,24 +400,47 @@ double Simulation::elasticEnergy() const {
   return e;
 }
 
-ParticleSet Simulation::state() const { return p_; }
+ParticleSet Simulation::state() const {
+  ParticleSet out = p_;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const auto id = static_cast<std::size_t>(id_of_[i]);
+    out.position[id] = p_.position[i];
+    out.velocity[id] = p_.velocity[i];
+    out.angular_velocity[id] = p_.angular_velocity[i];
+    out.radius[id] = p_.radius[i];
+    out.density[id] = p_.density[i];
+    out.interval[id] = p_.interval[i];
+    out.fabric[id] = p_.fabric[i];
+    out.fixed[id] = p_.fixed[i];
+  }
+  return out;
+}
 
 std::vector<ContactRecord> Simulation::contacts() const {
   std::vector<ContactRecord> out;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    if (pair_overlap_[k] > 0.0)
-      out.push_back({pairs_[k].i, pairs_[k].j, pair_fn_[k], pair_ft_[k], pair_overlap_[k]});
+    if (pair_overlap_[k] <= 0.0) continue;
+    const std::int32_t a = id_of_[static_cast<std::size_t>(pairs_[k].i)];
+    const std::int32_t b = id_of_[static_cast<std::size_t>(pairs_[k].j)];
+    out.push_back({std::min(a, b), std::max(a, b), pair_fn_[k], pair_ft_[k], pair_overlap_[k]});
   }
   const std::size_t walls = walls_.size();
   for (std::size_t i = 0; i < p_.size(); ++i) {
     for (std::size_t w = 0; w < walls; ++w) {
       const std::size_t slot = i * walls + w;
       if (wall_overlap_[slot] > 0.0) {
-        out.push_back({static_cast<std::int32_t>(i), -1 - static_cast<std::int32_t>(w),
-                       wall_fn_[slot], wall_ft_[slot], wall_overlap_[slot]});
+        out.push_back({id_of_[i], -1 - static_cast<std::int32_t>(w), wall_fn_[slot], wall_ft_[slot],
+                       wall_overlap_[slot]});
       }
     }
   }
+  // Particle pairs first, then walls, each by particle id (as documented).
+  std::sort(out.begin(), out.end(), [](const ContactRecord& x, const ContactRecord& y) {
+    const bool xw = x.b < 0, yw = y.b < 0;
+    if (xw != yw) return !xw;
+    if (x.a != y.a) return x.a < y.a;
+    return xw ? x.b > y.b : x.b < y.b;
+  });
   return out;
 }
 

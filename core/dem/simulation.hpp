@@ -84,8 +84,11 @@ class Simulation {
   void computeForces();
   bool needsRebuild() const;
 
+  void orderByCell();
+
   SimulationSettings settings_;
-  ParticleSet p_;
+  ParticleSet p_;                    // in cell order (memory locality), not id order
+  std::vector<std::int32_t> id_of_;  // particle id of each internal index
   std::vector<double> mass_, inv_mass_, inv_inertia_;
   std::vector<Vec3> force_, torque_;
   std::vector<Wall> walls_;

@@ -300,7 +300,8 @@ class TestDemContact : public QObject {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     ParticleSet ps;
     for (int k = 0; k < 4096; ++k) {
-      ps.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 1e-4 * (k % 3), kDensity, -1);
+      ps.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 5e-5 * (k % 3), kDensity,
+             -1);  // no overlaps
       ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 0.5;
     }
     SimulationSettings s;
@@ -309,8 +310,9 @@ class TestDemContact : public QObject {
     for (int threads : {1, 2, 4}) {
       omp_set_num_threads(threads);
       Simulation sim(ps, {}, s);
+      const double start = sim.kineticEnergy();
       QVERIFY(sim.step(1500).ok);
-      QVERIFY(!sim.contacts().empty());
+      QVERIFY(sim.kineticEnergy() < 0.999 * start);  // damped collisions did happen
       results.push_back(sim.state());
     }
     QVERIFY(results[0] == results[1]);
