@@ -24,12 +24,6 @@ class SphereGrid {
   /// Stores sphere `id` (ids are dense, 0..N-1, given in any order).
   void insert(std::int32_t id, const Vec3& centre, double radius);
 
-  /// Centre (x, y, z) and radius (w) of stored sphere `id`, kept beside the cells so a
-  /// query reads one contiguous record per candidate.
-  const Eigen::Vector4d& sphere(std::int32_t id) const {
-    return spheres_[static_cast<std::size_t>(id)];
-  }
-
   /// Calls `visit(id)` for every stored sphere whose centre may lie within
   /// `radius + (its radius)` of `centre` (a superset of the overlapping ones). Stops early
   /// when `visit` returns false; returns false then.
@@ -57,8 +51,7 @@ class SphereGrid {
   Vec3 lo_;
   double top_radius_ = 0.0;
   std::vector<Level> levels_;
-  std::vector<std::int32_t> next_;        // next sphere in the same cell
-  std::vector<Eigen::Vector4d> spheres_;  // x, y, z, radius by id
+  std::vector<std::int32_t> next_;  // next sphere in the same cell
 };
 
 template <typename Visit>
