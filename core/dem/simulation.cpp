@@ -95,6 +95,8 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
     r_min = std::min(r_min, p_.radius[i]);
   }
   skin_ = n > 0 ? s.skin_fraction * r_min : 0.0;
+  wall_gn_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) wall_gn_[i] = normalDamping(s.wall, mass_[i]);
   force_.assign(n, Vec3::Zero());
   torque_.assign(n, Vec3::Zero());
   wall_force_.assign(walls_.size(), Vec3::Zero());
@@ -201,6 +203,15 @@ void Simulation::buildNeighbourList() {
   pair_fn_.assign(m, 0.0);
   pair_ft_.assign(m, 0.0);
   pair_overlap_.assign(m, 0.0);
+  // Damping depends on the pair's masses only: computed here, not at every step (the
+  // restitution conversion costs a log and two square roots).
+  pair_m_eff_.resize(m);
+  pair_gn_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const auto i = static_cast<std::size_t>(pairs_[k].i), j = static_cast<std::size_t>(pairs_[k].j);
+    pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
+    pair_gn_[k] = normalDamping(settings_.particle, pair_m_eff_[k]);
+  }
   // Incidence lists: pair k appears for i as k and for j as ~k (bitwise not).
   incidence_offset_.assign(n + 1, 0);
   for (const Pair& pr : pairs_) {
@@ -255,9 +266,9 @@ void Simulation::computeForces() {
     const Vec3 arm_i = -p_.radius[i] * normal, arm_j = p_.radius[j] * normal;
     const Vec3 v_rel = (p_.velocity[i] + p_.angular_velocity[i].cross(arm_i)) -
                        (p_.velocity[j] + p_.angular_velocity[j].cross(arm_j));
-    const double m_eff = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
+    const double m_eff = pair_m_eff_[kk];
     const ContactForce c =
-        linearContact(normal, overlap, v_rel, m_eff, normalDamping(pp, m_eff), pp, dt, shear_[kk]);
+        linearContact(normal, overlap, v_rel, m_eff, pair_gn_[kk], pp, dt, shear_[kk]);
     const Vec3 tangential = c.force - c.fn * normal;
     pair_force_[kk] = c.force;
     Vec3 rolling_moment = Vec3::Zero();
@@ -302,8 +313,8 @@ void Simulation::computeForces() {
       }
       const Vec3 arm = -p_.radius[i] * wall.normal;
       const Vec3 v_rel = p_.velocity[i] + p_.angular_velocity[i].cross(arm) - wall.velocity;
-      const ContactForce c = linearContact(wall.normal, overlap, v_rel, mass_[i],
-                                           normalDamping(wp, mass_[i]), wp, dt, wall_shear_[slot]);
+      const ContactForce c = linearContact(wall.normal, overlap, v_rel, mass_[i], wall_gn_[i], wp,
+                                           dt, wall_shear_[slot]);
       f += c.force;
       t += arm.cross(c.force - c.fn * wall.normal);
       if (wp.beta > 0.0) {

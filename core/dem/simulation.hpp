@@ -101,6 +101,8 @@ class Simulation {
   std::vector<Vec3> pair_force_;  // force on i (N)
   std::vector<Vec3> pair_torque_i_, pair_torque_j_;
   std::vector<double> pair_fn_, pair_ft_, pair_overlap_;
+  std::vector<double> pair_m_eff_, pair_gn_;  // effective mass (kg) and normal damping (1/s)
+  std::vector<double> wall_gn_;               // normal damping of each particle on a wall (1/s)
   // Per particle, the pairs it is in (CSR), for a fixed-order sum.
   std::vector<std::int32_t> incidence_offset_, incidence_pair_;
   // Wall contacts: per particle and wall.
