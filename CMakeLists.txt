@@ -28,7 +28,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 # Debian's VTK config needs the MPI C target to exist before it is found.
 find_package(MPI COMPONENTS C)
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingAnnotation
+  RenderingFreeType IOImage)
 
 if(SOILFABRIC_BUILD_GUI OR SOILFABRIC_BUILD_TESTS)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Test)

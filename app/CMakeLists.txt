@@ -11,13 +11,17 @@ add_library(soilfabric_cli_commands STATIC
   cli/progress.cpp
   cli/stages.cpp
   cli/command_run.cpp
+  cli/command_snapshot.cpp
+  cli/snapshots.cpp
 )
 target_include_directories(soilfabric_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(soilfabric_cli_commands PUBLIC soilfabric_core PRIVATE soilfabric_warnings)
+target_link_libraries(soilfabric_cli_commands PUBLIC soilfabric_core soilfabric_render_offscreen
+                      PRIVATE soilfabric_warnings)
 
+# Headless: pictures through OSMesa, so it must never open a window (see ui/render).
 add_executable(soilfabric-cli cli_main.cpp)
-target_link_libraries(soilfabric-cli PRIVATE soilfabric_cli_commands soilfabric_render
-                      soilfabric_warnings)
+soilfabric_use_osmesa(soilfabric-cli)
+target_link_libraries(soilfabric-cli PRIVATE soilfabric_cli_commands soilfabric_warnings)
 
 if(SOILFABRIC_BUILD_GUI)
   add_executable(soilfabric gui_main.cpp)

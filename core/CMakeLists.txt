@@ -26,6 +26,7 @@ add_library(soilfabric_core STATIC
   io/atomic_file.cpp
   io/hdf5_file.cpp
   io/result_file.cpp
+  io/result_frame.cpp
   io/csv_export.cpp
   io/gsd_json.cpp
   io/fabric_report_json.cpp

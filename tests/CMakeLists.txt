@@ -41,6 +41,19 @@ soilfabric_add_qtest(test_cli SOURCES app/test_cli.cpp
 add_dependencies(test_cli soilfabric-cli)
 soilfabric_add_qtest(test_render_info SOURCES render/test_render_info.cpp
   LIBS soilfabric_render LABELS render)
+soilfabric_add_qtest(test_scene_content SOURCES render/test_scene_content.cpp
+  LIBS soilfabric_render LABELS unit render)
+# Off-screen through OSMesa: soilfabric_use_osmesa() must come before the other libraries.
+add_executable(test_snapshot render/test_snapshot.cpp)
+soilfabric_use_osmesa(test_snapshot)
+set_target_properties(test_snapshot PROPERTIES AUTOMOC ON)
+target_include_directories(test_snapshot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_snapshot PRIVATE Qt6::Test soilfabric_warnings)
+target_compile_definitions(test_snapshot PRIVATE SOILFABRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_snapshot COMMAND test_snapshot)
+# No display at all: the headless path must not need one.
+set_tests_properties(test_snapshot PROPERTIES LABELS "render" TIMEOUT 600
+  ENVIRONMENT "DISPLAY=")
 
 if(SOILFABRIC_BUILD_GUI)
   soilfabric_add_qtest(test_main_window SOURCES ui/test_main_window.cpp

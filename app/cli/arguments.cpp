@@ -1,5 +1,8 @@
 #include "cli/arguments.hpp"
 
+#include <cmath>
+#include <cstdlib>
+
 #include "common/error.hpp"
 
 namespace soilfabric::cli {
@@ -37,6 +40,52 @@ std::string Arguments::required(const std::string& option) const {
   auto v = value(option);
   if (!v) throw InputError::field(option, "(missing)", "is required for '" + command_ + "'");
   return *v;
+}
+
+namespace {
+
+// A whole string as a finite number, or nullopt.
+std::optional<double> parseNumber(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+std::optional<double> Arguments::number(const std::string& option, double min, bool min_open,
+                                        const std::string& allowed) const {
+  const std::optional<std::string> text = value(option);
+  if (!text) return std::nullopt;
+  const std::optional<double> v = parseNumber(*text);
+  if (!v || *v < min || (min_open && *v == min)) throw InputError::field(option, *text, allowed);
+  return v;
+}
+
+std::optional<std::array<double, 3>> Arguments::triple(const std::string& option) const {
+  const std::optional<std::string> text = value(option);
+  if (!text) return std::nullopt;
+  std::array<double, 3> v{};
+  std::size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = text->find(',', start);
+    if ((k < 2) != (comma != std::string::npos))
+      throw InputError::field(option, *text, "must be three numbers x,y,z (m)");
+    const std::optional<double> n = parseNumber(text->substr(start, comma - start));
+    if (!n) throw InputError::field(option, *text, "must be three numbers x,y,z (m)");
+    v[k] = *n;
+    start = comma + 1;
+  }
+  return v;
+}
+
+bool Arguments::onOff(const std::string& option, bool fallback) const {
+  const std::optional<std::string> text = value(option);
+  if (!text) return fallback;
+  if (*text == "on") return true;
+  if (*text == "off") return false;
+  throw InputError::field(option, *text, "must be on or off");
 }
 
 }  // namespace soilfabric::cli

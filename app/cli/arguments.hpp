@@ -3,6 +3,7 @@
 /// Command-line arguments of one subcommand: positionals, `--name value` options and
 /// `--flag` switches, checked against what the subcommand accepts.
 
+#include <array>
 #include <map>
 #include <optional>
 #include <set>
@@ -30,6 +31,16 @@ class Arguments {
   /// The value of a required option; throws InputError naming it if absent.
   std::string required(const std::string& option) const;
   bool flag(const std::string& name) const { return flags_.count(name) != 0; }
+
+  /// The number given for `option`, or nullopt when absent. Throws InputError naming the
+  /// option with `allowed` if it is not a finite number >= min (> min if `min_open`).
+  std::optional<double> number(const std::string& option, double min, bool min_open,
+                               const std::string& allowed) const;
+  /// Three comma-separated numbers "x,y,z" for `option`, or nullopt when absent. Throws
+  /// InputError naming the option otherwise.
+  std::optional<std::array<double, 3>> triple(const std::string& option) const;
+  /// "on" or "off" for `option`, `fallback` when absent. Throws InputError otherwise.
+  bool onOff(const std::string& option, bool fallback) const;
 
  private:
   std::string command_;

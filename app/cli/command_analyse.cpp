@@ -11,24 +11,6 @@
 
 namespace soilfabric::cli {
 
-namespace {
-
-// A number option, or nullopt when absent. Throws InputError naming the option otherwise.
-std::optional<double> numberOption(const Arguments& a, const std::string& option, double min,
-                                   bool min_open, const char* what) {
-  const std::optional<std::string> text = a.value(option);
-  if (!text) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(text->c_str(), &end);
-  if (end == text->c_str() || *end != '\0' || !std::isfinite(v) || v < min ||
-      (min_open && v == min)) {
-    throw InputError::field(option, *text, what);
-  }
-  return v;
-}
-
-}  // namespace
-
 int runAnalyseCommand(const Args& args) {
   const Arguments a(args, {"analyse",
                            {"--in", "--report", "--csv", "--out", "--min-contacts",
@@ -41,18 +23,18 @@ int runAnalyseCommand(const Args& args) {
   // The criterion of the scene the state came from, with the options on top.
   analysis::FabricCriterion criterion = analysis::FabricCriterion::fromScene(
       parseScene(state.scene_json, in + " (scene_json)").fabric);
-  if (auto v = numberOption(a, "--min-contacts", 1, false, "must be an integer 1..100")) {
+  if (auto v = a.number("--min-contacts", 1, false, "must be an integer 1..100")) {
     if (*v != std::floor(*v) || *v > 100)
       throw InputError::field("--min-contacts", *a.value("--min-contacts"),
                               "must be an integer 1..100");
     criterion.min_contacts = static_cast<int>(*v);
   }
-  if (auto v = numberOption(a, "--force-threshold", 0, false, "must be a force >= 0 N")) {
+  if (auto v = a.number("--force-threshold", 0, false, "must be a force >= 0 N")) {
     criterion.force_threshold = *v;
     criterion.relative_threshold.reset();
   }
-  if (auto v = numberOption(a, "--relative-threshold", 0, true,
-                            "must be a multiple > 0 of the mean normal force")) {
+  if (auto v = a.number("--relative-threshold", 0, true,
+                        "must be a multiple > 0 of the mean normal force")) {
     criterion.relative_threshold = *v;
   }
   const analysis::FabricReport report = analyseState(state, criterion);

@@ -5,6 +5,7 @@
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "cli/scene_source.hpp"
+#include "cli/snapshots.hpp"
 #include "cli/stages.hpp"
 #include "common/error.hpp"
 #include "io/atomic_file.hpp"
@@ -12,11 +13,13 @@
 #include "io/gsd_json.hpp"
 #include "io/packing_json.hpp"
 #include "io/result_file.hpp"
+#include "io/result_frame.hpp"
 
 namespace soilfabric::cli {
 
 int runRunCommand(const Args& args) {
-  const Arguments a(args, {"run", {"--out"}, {}, 1});
+  const Arguments a(args, {"run", {"--out", "--snapshots"}, {}, 1});
+  const bool snapshots = a.onOff("--snapshots", true);
   const std::string out_dir = a.value("--out").value_or("results");
   const LoadedScene loaded = loadSceneArgument(a.positionals());
   ensureDirectory(out_dir);
@@ -31,9 +34,10 @@ int runRunCommand(const Args& args) {
   writeTextFileAtomically(path("packing.json"), packingReportToJson(packed.report).dump(2) + "\n");
   writeSpecimen(packed, path("specimen.h5"), std::nullopt);
   writeIntervalsCsv(path("intervals.csv"), packed.gsd.list);
+  const ResultFile specimen = readResultFile(path("specimen.h5"));
 
   std::fprintf(stderr, "run: stage 3 of 4: oedometric compaction\n");
-  ResultFile state = compactSpecimen(loaded.scene, readResultFile(path("specimen.h5")));
+  ResultFile state = compactSpecimen(loaded.scene, specimen);
   writeTimeSeriesCsv(path("time_series.csv"), state.time_series);
 
   std::fprintf(stderr, "run: stage 4 of 4: primary fabric analysis\n");
@@ -43,11 +47,17 @@ int runRunCommand(const Args& args) {
   writeFabricOutputs(report, state, path("report.json"), out_dir);
   printCompactionSummary(state, stdout);
   printFabricSummary(report, stdout);
+  std::string pictures;
+  if (snapshots) {
+    for (const std::string& name :
+         writeRunSnapshots(frameFromResult(specimen), frameFromResult(state), out_dir, 1600, 1200))
+      pictures += ", " + name;
+  }
   std::fprintf(stderr,
                "run: wrote scene.json, gsd.json, packing.json, specimen.h5, state.h5, "
                "report.json, particles.csv, contacts.csv, intervals.csv, fabric_intervals.csv, "
-               "time_series.csv to %s\n",
-               out_dir.c_str());
+               "time_series.csv%s to %s\n",
+               pictures.c_str(), out_dir.c_str());
   if (state.compaction_end != "settled") {
     std::fprintf(stderr,
                  "run: the compaction did not settle (%s): the analysis describes an unsettled "

@@ -67,9 +67,37 @@ const std::vector<Command>& commands() {
        "  writes to DIR (default ./results): scene.json (the complete scene), gsd.json,\n"
        "  packing.json, specimen.h5 (packed), state.h5 (compacted, with every particle's\n"
        "  class and the report), report.json, particles.csv, contacts.csv, intervals.csv,\n"
-       "  fabric_intervals.csv and time_series.csv. Exit code 1 if the compaction hit\n"
-       "  its time limit before settling (everything is still written).\n",
+       "  fabric_intervals.csv, time_series.csv, and the pictures packing.png (packed\n"
+       "  specimen by size interval), fabric.png (PF/LP with force chains) and chains.png\n"
+       "  (a slab through the middle), 1600 x 1200, drawn off-screen. Exit code 1 if the\n"
+       "  compaction hit its time limit before settling (everything is still written).\n"
+       "  --snapshots on|off   draw the pictures (default on)\n",
        runRunCommand},
+      {"snapshot", "off-screen picture of a result file (no display needed)",
+       "usage: soilfabric-cli snapshot --in FILE.h5 --png OUT.png [options]\n"
+       "  Draws the particles (sphere impostors) and force chains of FILE.h5 through\n"
+       "  OSMesa: needs no DISPLAY and no X server. docs/rendering.md has the details.\n"
+       "  --width W, --height H      pixels (default 1600 x 1200)\n"
+       "  --view iso|front|side|top  camera preset (default iso)\n"
+       "  --camera-position X,Y,Z    eye position (m), with --camera-focal X,Y,Z (default\n"
+       "                             the specimen centre) and --camera-up X,Y,Z\n"
+       "  --zoom Z                   > 1 magnifies\n"
+       "  --colour interval|fabric|coordination|force\n"
+       "                             default fabric when analysed, else interval\n"
+       "  --loose show|fade|hide     loose particles (default fade when analysed)\n"
+       "  --chains on|off            force chains (default on when there are contacts)\n"
+       "  --chain-relative R         chains above R x the mean normal force (default 1)\n"
+       "  --chain-force F            chains above F newtons instead\n"
+       "  --chain-radius K           strongest chain radius, K x median particle radius\n"
+       "                             (default 0.35); thickness and colour scale with fn\n"
+       "  --particle-scale S         spheres at S x their radius (default 1, 0.6 with chains)\n"
+       "  --walls outline|planes|off (default outline)\n"
+       "  --legend on|off, --axes on|off\n"
+       "  --clip x|y|z [--clip-at C] keep particles with centre coordinate <= C (m, default 0)\n"
+       "  --slab x|y|z [--slab-at C] [--slab-width W]\n"
+       "                             keep particles within W/2 of C (default a quarter of\n"
+       "                             the specimen)\n",
+       runSnapshotCommand},
   };
   return table;
 }

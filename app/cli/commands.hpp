@@ -16,6 +16,7 @@ int runGsdCommand(const Args& args);
 int runPackCommand(const Args& args);
 int runRunCommand(const Args& args);
 int runSimulateCommand(const Args& args);
+int runSnapshotCommand(const Args& args);
 
 /// One row of the subcommand table.
 struct Command {

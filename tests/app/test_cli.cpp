@@ -16,8 +16,14 @@ struct CliResult {
   QString out, err;
 };
 
-CliResult runCli(const QStringList& args) {
+CliResult runCli(const QStringList& args, bool without_display = false) {
   QProcess p;
+  if (without_display) {  // as on a server: no DISPLAY, so no X server can be reached
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("DISPLAY");
+    env.remove("WAYLAND_DISPLAY");
+    p.setProcessEnvironment(env);
+  }
   p.start(SOILFABRIC_CLI_PATH, args);
   if (!p.waitForFinished(120000)) {
     p.kill();
@@ -27,6 +33,21 @@ CliResult runCli(const QStringList& args) {
   return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
           QString::fromUtf8(p.readAllStandardOutput()),
           QString::fromUtf8(p.readAllStandardError())};
+}
+
+// Width and height from a PNG's header (IHDR), or (0, 0) if the file is not a PNG.
+std::pair<int, int> pngSize(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return {0, 0};
+  const QByteArray head = f.read(24);
+  if (head.size() < 24 || !head.startsWith("\x89PNG\r\n\x1a\n")) return {0, 0};
+  auto be32 = [&head](int at) {
+    return (static_cast<unsigned char>(head[at]) << 24) |
+           (static_cast<unsigned char>(head[at + 1]) << 16) |
+           (static_cast<unsigned char>(head[at + 2]) << 8) |
+           static_cast<unsigned char>(head[at + 3]);
+  };
+  return {be32(16), be32(20)};
 }
 
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& content) {
@@ -233,8 +254,9 @@ class TestCli : public QObject {
   }
 
   void helpAndVersion() {
-    for (const QString& c : {QString("gsd"), QString("pack"), QString("compact"),
-                             QString("analyse"), QString("simulate"), QString("run")}) {
+    for (const QString& c :
+         {QString("gsd"), QString("pack"), QString("compact"), QString("analyse"),
+          QString("simulate"), QString("run"), QString("snapshot")}) {
       const CliResult r = runCli({c, "--help"});
       QCOMPARE(r.exit_code, 0);
       QVERIFY(r.out.contains("usage: soilfabric-cli " + c));
@@ -278,6 +300,8 @@ class TestCli : public QObject {
                           "time_series.csv", "specimen.h5", "state.h5", "report.json"}) {
       QVERIFY2(QFile::exists(dir.filePath(QString("out/") + f)), f);
     }
+    for (const char* picture : {"packing.png", "fabric.png", "chains.png"})
+      QCOMPARE(pngSize(dir.filePath(QString("out/") + picture)), std::make_pair(1600, 1200));
     const soilfabric::ResultFile state =
         soilfabric::readResultFile(dir.filePath("out/state.h5").toStdString());
     QCOMPARE(state.stage, std::string("compaction"));
@@ -320,6 +344,51 @@ class TestCli : public QObject {
     QVERIFY(c.open(QIODevice::ReadOnly));
     QVERIFY(QJsonDocument::fromJson(c.readAll()).object()["pf_count"].toInteger() <=
             report["pf_count"].toInteger());
+  }
+
+  void snapshotNeedsNoDisplay() {
+    QTemporaryDir dir;
+    const QString scene = writeFile(dir, "small.json", kSmallScene);
+    QCOMPARE(runCli({"pack", scene, "--out", dir.filePath("s.h5")}).exit_code, 0);
+    const CliResult r =
+        runCli({"snapshot", "--in", dir.filePath("s.h5"), "--png", dir.filePath("s.png"), "--width",
+                "320", "--height", "240", "--view", "top", "--colour", "interval", "--slab", "z"},
+               true);
+    QVERIFY2(r.exit_code == 0, qPrintable(r.err));
+    QCOMPARE(pngSize(dir.filePath("s.png")), std::make_pair(320, 240));
+    QVERIFY2(!r.err.contains("ERR"), qPrintable(r.err));  // VTK stayed quiet
+  }
+
+  void snapshotRefusesBadOptions_data() {
+    QTest::addColumn<QStringList>("options");
+    QTest::addColumn<QString>("named");
+    QTest::newRow("colour") << QStringList{"--colour", "pink"} << "--colour";
+    QTest::newRow("width") << QStringList{"--width", "0"} << "--width";
+    QTest::newRow("height") << QStringList{"--height", "1.5"} << "--height";
+    QTest::newRow("view") << QStringList{"--view", "under"} << "--view";
+    QTest::newRow("camera") << QStringList{"--camera-position", "1,2"} << "--camera-position";
+    QTest::newRow("chains") << QStringList{"--chains", "yes"} << "--chains";
+    QTest::newRow("both thresholds")
+        << QStringList{"--chain-relative", "1", "--chain-force", "2"} << "--chain-force";
+    QTest::newRow("clip and slab") << QStringList{"--clip", "x", "--slab", "y"} << "--slab";
+    QTest::newRow("axis") << QStringList{"--clip", "w"} << "--clip";
+    QTest::newRow("slab width") << QStringList{"--slab", "x", "--slab-width", "-1"}
+                                << "--slab-width";
+  }
+
+  void snapshotRefusesBadOptions() {
+    QFETCH(QStringList, options);
+    QFETCH(QString, named);
+    QTemporaryDir dir;
+    const QString scene = writeFile(dir, "small.json", kSmallScene);
+    QCOMPARE(runCli({"pack", scene, "--out", dir.filePath("s.h5")}).exit_code, 0);
+    const CliResult r = runCli(
+        QStringList{"snapshot", "--in", dir.filePath("s.h5"), "--png", dir.filePath("s.png")} +
+            options,
+        true);
+    QCOMPARE(r.exit_code, 2);
+    QVERIFY2(r.err.contains(named), qPrintable(r.err));
+    QVERIFY(!QFile::exists(dir.filePath("s.png")));
   }
 
   void analyseAndCompactRefuseWrongInput() {
