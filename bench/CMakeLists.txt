@@ -9,3 +9,7 @@ target_link_libraries(bench_packing PRIVATE soilfabric_core soilfabric_warnings)
 
 add_executable(bench_dem bench_dem.cpp)
 target_link_libraries(bench_dem PRIVATE soilfabric_core soilfabric_warnings)
+
+add_executable(bench_render bench_render.cpp)
+soilfabric_use_osmesa(bench_render)
+target_link_libraries(bench_render PRIVATE soilfabric_cli_commands soilfabric_warnings)
