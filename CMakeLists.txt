@@ -30,10 +30,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingAnnotation
-  RenderingFreeType IOImage)
+  RenderingFreeType IOImage InteractionStyle)
 
 if(SOILFABRIC_BUILD_GUI OR SOILFABRIC_BUILD_TESTS)
-  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Test)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Charts Test)
 endif()
 
 add_subdirectory(core)

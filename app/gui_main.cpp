@@ -6,8 +6,10 @@
 
 #include "common/version.hpp"
 #include "main_window.hpp"
+#include "vtk_view.hpp"
 
 int main(int argc, char** argv) {
+  soilfabric::ui::VtkView::setDefaultSurfaceFormat();  // before the application exists
   QApplication app(argc, argv);
   QApplication::setApplicationName("SoilFabric");
   QApplication::setOrganizationName("SoilFabric");

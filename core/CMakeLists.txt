@@ -17,6 +17,7 @@ add_library(soilfabric_core STATIC
   dem/scene_settings.cpp
   dem/container_walls.cpp
   dem/simulation.cpp
+  dem/simulation_frame.cpp
   dem/time_step.cpp
   geometry/container.cpp
   gsd/grading_curve.cpp
@@ -35,6 +36,7 @@ add_library(soilfabric_core STATIC
   model/particle_set.cpp
   oedometer/compaction.cpp
   packing/packing_measures.cpp
+  pipeline/pipeline_stages.cpp
   packing/packing_report.cpp
   packing/sequential_packing.cpp
   packing/specimen_fit.cpp

@@ -10,8 +10,6 @@
 #include "io/fabric_report_json.hpp"
 #include "io/packing_json.hpp"
 #include "io/result_file.hpp"
-#include "oedometer/compaction.hpp"
-#include "scene/scene_writer.hpp"
 
 namespace soilfabric::cli {
 
@@ -22,20 +20,12 @@ void ensureDirectory(const std::string& dir) {
 }
 
 PackedSpecimen packScene(const LoadedScene& loaded) {
-  const Scene& scene = loaded.scene;
-  PackedSpecimen out{dumpScene(scene), makeGsdReport(scene.gsd, scene.specimen), {}, {}};
-  PackingOptions options;
-  options.arrangement = scene.specimen.arrangement;
-  options.fill = scene.specimen.fill;
-  options.seed = scene.specimen.seed;
   Progress progress("pack");
-  options.progress = [&progress](double fraction, std::int64_t placed) {
+  PackingOptions hooks;
+  hooks.progress = [&progress](double fraction, std::int64_t placed) {
     progress.update(fraction, std::to_string(placed) + " placed");
   };
-  out.packing =
-      packSpecimen(out.gsd.list, scene.specimen.container, scene.specimen.density, options);
-  out.report =
-      makePackingReport(out.packing, scene.specimen.container, scene.specimen.porosity, options);
+  PackedSpecimen out = pipeline::packScene(loaded.scene, hooks);
   progress.finish(std::to_string(out.report.placed) + " of " + std::to_string(out.report.asked) +
                   " particles placed");
   for (const std::string& reason : out.report.unplaced_reasons) {
@@ -49,12 +39,7 @@ PackedSpecimen packScene(const LoadedScene& loaded) {
 
 void writeSpecimen(const PackedSpecimen& specimen, const std::string& path,
                    const std::optional<std::string>& csv_dir) {
-  ResultFile file;
-  file.stage = "packing";
-  file.scene_json = specimen.scene_json;
-  file.gsd = specimen.gsd;
-  file.particles = specimen.packing.particles;
-  file.packing_report_json = packingReportToJson(specimen.report).dump();
+  const ResultFile file = pipeline::specimenFile(specimen);
   writeResultFile(path, file);
   if (csv_dir) {
     ensureDirectory(*csv_dir);
@@ -75,23 +60,12 @@ ResultFile compactSpecimen(const Scene& scene, const ResultFile& specimen) {
                                     formatShort(p.kinetic_energy) + " J");
   };
   std::fprintf(stderr, "compact: %zu particles\n", specimen.particles.size());
-  oedometer::CompactionResult run = oedometer::compact(specimen.particles, scene, control);
+  pipeline::CompactedState run = pipeline::compactSpecimen(scene, specimen, control);
   progress.finish(std::to_string(run.steps) + " steps of " + formatShort(run.dt) + " s (" +
                   (run.dt_automatic ? "auto" : "given") + ", stable limit " +
                   formatShort(run.stable_limit) + " s)");
-  std::fprintf(stderr, "compact: %s\n", run.end_reason.c_str());
-  ResultFile state;
-  state.stage = "compaction";
-  state.scene_json = dumpScene(scene);
-  state.gsd = specimen.gsd;
-  state.packing_report_json = specimen.packing_report_json;
-  state.particles = std::move(run.particles);
-  state.contacts = std::move(run.contacts);
-  state.walls = std::move(run.walls);
-  state.time_series = std::move(run.series);
-  state.compaction_end = oedometer::compactionEndName(run.end);
-  state.compaction_end_reason = run.end_reason;
-  return state;
+  std::fprintf(stderr, "compact: %s\n", run.state.compaction_end_reason.c_str());
+  return std::move(run.state);
 }
 
 void printCompactionSummary(const ResultFile& state, std::FILE* to) {
@@ -116,13 +90,6 @@ void writeState(const ResultFile& state, const std::string& path,
     writeContactsCsv((dir / "contacts.csv").string(), state.contacts);
     writeTimeSeriesCsv((dir / "time_series.csv").string(), state.time_series);
   }
-}
-
-analysis::FabricReport analyseState(ResultFile& state, const analysis::FabricCriterion& criterion) {
-  analysis::FabricReport report = analysis::makeFabricReport(state, criterion);
-  state.particles.fabric = report.fabric.classes;
-  state.analysis_report_json = fabricReportToJson(report).dump();
-  return report;
 }
 
 void printFabricSummary(const analysis::FabricReport& report, std::FILE* to) {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The pipeline stages as the CLI runs them (progress on stderr, results to files),
-/// shared by the single-stage subcommands and `run`.
+/// The pipeline stages (core/pipeline) as the CLI runs them: progress on stderr, results
+/// to files; shared by the single-stage subcommands and `run`.
 
 #include <cstdio>
 #include <optional>
@@ -12,15 +12,12 @@
 #include "gsd/gsd_report.hpp"
 #include "io/result_file.hpp"
 #include "packing/packing_report.hpp"
+#include "pipeline/pipeline_stages.hpp"
 
 namespace soilfabric::cli {
 
-struct PackedSpecimen {
-  std::string scene_json;  ///< The complete scene.
-  GsdReport gsd;
-  PackingResult packing;
-  PackingReport report;
-};
+using pipeline::analyseState;
+using pipeline::PackedSpecimen;
 
 /// Stage 1 and 2: particle list and sequential packing, with progress on stderr.
 PackedSpecimen packScene(const LoadedScene& scene);
@@ -42,10 +39,6 @@ void printCompactionSummary(const ResultFile& state, std::FILE* to);
 /// time_series.csv there.
 void writeState(const ResultFile& state, const std::string& path,
                 const std::optional<std::string>& csv_dir);
-
-/// Stage 4: PF / LP classification of `state` with `criterion`; marks every particle's
-/// fabric class in `state` and stores the report there (/analysis).
-analysis::FabricReport analyseState(ResultFile& state, const analysis::FabricCriterion& criterion);
 
 /// The fabric figures (PF fractions, per interval, overlapping zone, criteria) as a table.
 void printFabricSummary(const analysis::FabricReport& report, std::FILE* to);

@@ -205,12 +205,15 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
       ended = true;
     }
     const auto now = std::chrono::steady_clock::now();
-    if (control.progress && (ended || now - last_progress >= kProgressInterval)) {
+    if ((control.progress || control.live) && (ended || now - last_progress >= kProgressInterval)) {
       last_progress = now;
-      control.progress({static_cast<double>(sim.stepCount()) /
-                            static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
-                        sim.time(), stage, static_cast<int>(levels.size()), piston, target,
-                        kinetic});
+      if (control.progress) {
+        control.progress({static_cast<double>(sim.stepCount()) /
+                              static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
+                          sim.time(), stage, static_cast<int>(levels.size()), piston, target,
+                          kinetic});
+      }
+      if (control.live) control.live(sim);
     }
   }
   if (!ended) {

@@ -49,6 +49,9 @@ struct CompactionControl {
   std::function<void(const CompactionProgress&)> progress;
   /// Called at every output time with the running simulation (for frames, traces).
   std::function<void(const dem::Simulation&)> output;
+  /// Called with the progress (never more often than every 50 ms) with the running
+  /// simulation, for live views.
+  std::function<void(const dem::Simulation&)> live;
   const std::atomic<bool>* cancel = nullptr;  ///< Checked every few hundred steps.
 };
 

@@ -257,6 +257,7 @@ class Packer {
         options_.progress(
             static_cast<double>(placed_) / static_cast<double>(std::max<std::int64_t>(total_, 1)),
             placed_);
+      if (options_.placed) options_.placed(result_.particles);
       if (options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed))
         cancelled_ = true;
     }

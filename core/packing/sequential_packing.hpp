@@ -27,6 +27,9 @@ struct PackingOptions {
   double overlap_tolerance = 1e-9;  ///< Allowed overlap as a fraction of the smaller radius (-).
   /// Called now and then with the fraction of the list placed (0..1) and the count placed.
   std::function<void(double fraction, std::int64_t placed)> progress;
+  /// Called at the same moments with the particles placed so far, for live views (the
+  /// complete fill moves them into the container only at the end).
+  std::function<void(const ParticleSet& placed)> placed;
   /// Checked every few hundred placements; when it turns true the packing stops.
   const std::atomic<bool>* cancel = nullptr;
 };

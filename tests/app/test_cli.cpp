@@ -60,13 +60,13 @@ QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArra
 
 // About 40 grains of 1.5-2.5 mm in a 6 mm box, strongly damped so that it settles in a
 // fraction of a second of computing.
-constexpr const char* kSmallScene = R"({
-  "gsd": {"points_mm_percent": [[1.5, 0], [2.5, 100]], "intervals": 4},
-  "specimen": {"container": {"box": [0.006, 0.006, 0.006]}, "seed": 3},
-  "contact": {"restitution": 0.3},
-  "time": {"t_end": 0.02, "output_every": 1e-4},
-  "oedometer": {"mode": "stress", "stress": 1e4},
-  "stop": {"kinetic_energy": 1e-12, "unbalanced_force": 0.01}})";
+// A 41-grain scene that settles in seconds (shared with the GUI tests).
+QByteArray smallScene() {
+  QFile f(SOILFABRIC_SOURCE_DIR "/tests/data/small_scene.json");
+  f.open(QIODevice::ReadOnly);
+  return f.readAll();
+}
+const QByteArray kSmallScene = smallScene();
 
 }  // namespace
 

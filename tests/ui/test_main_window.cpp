@@ -1,18 +1,63 @@
-// The main window opens scenes and shows their grading; bad scenes are refused with the
-// reason and the previous scene kept.
+// The main window driven as a user would, under Xvfb: scenes open and refuse bad input, a
+// GSD edit changes Cu, a small scene runs through all stages with live frames, Pause holds
+// and Stop ends a run, result files open, scenes and snapshots are saved.
 #include <QtTest>
 
+#include <QBarSet>
+#include <QElapsedTimer>
 #include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 
+#include "common/error.hpp"
+#include "fabric_scene.hpp"
+#include "gsd_editor.hpp"
+#include "io/result_file.hpp"
 #include "main_window.hpp"
+#include "pipeline/pipeline_stages.hpp"
+#include "results_panel.hpp"
+#include "scene/scene_reader.hpp"
+#include "scene_panel.hpp"
+#include "vtk_view.hpp"
 
+using namespace soilfabric;
 using soilfabric::ui::MainWindow;
+
+namespace {
+
+const QString kSmallScene = SOILFABRIC_SOURCE_DIR "/tests/data/small_scene.json";
+
+// Cu as shown in the GSD summary.
+double shownCu(const MainWindow& w) {
+  const QString text = w.summaryLabel()->text();
+  const QRegularExpressionMatch m = QRegularExpression("Cu ([0-9.eE+-]+)").match(text);
+  return m.hasMatch() ? m.captured(1).toDouble() : -1.0;
+}
+
+// Waits for the next jobFinished; its (ok, message), or (false, "timeout").
+std::pair<bool, QString> waitForJob(MainWindow& w, QSignalSpy& spy, int timeout_ms) {
+  if (spy.isEmpty() && !spy.wait(timeout_ms)) return {false, "timeout"};
+  const QList<QVariant> args = spy.takeFirst();
+  return {args.at(0).toBool(), args.at(1).toString()};
+}
+
+// Distinct colours in a picture: a blank or failed view has one or two.
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 3)
+    for (int x = 0; x < image.width(); x += 3) colours.insert(image.pixel(x, y));
+  return colours.size();
+}
+
+}  // namespace
 
 class TestMainWindow : public QObject {
   Q_OBJECT
  private slots:
+  void initTestCase() { QCoreApplication::setOrganizationName("SoilFabricTests"); }
+
   void showsTheDefaultScene() {
     MainWindow w;
     w.show();
@@ -36,7 +81,143 @@ class TestMainWindow : public QObject {
     QVERIFY2(error.contains("specimen.porosity"), qPrintable(error));
     QVERIFY(w.summaryLabel()->text().contains("WG"));  // previous scene kept
   }
+
+  void editingAGsdPointChangesCu() {
+    MainWindow w;
+    w.show();
+    const double before = shownCu(w);
+    QVERIFY(before > 1.0);
+    QTableWidget* points = w.gsdEditor()->pointTable();
+    points->item(0, 0)->setText("0.3");  // the finest diameter, 0.6 -> 0.3 mm: wider grading
+    const double after = shownCu(w);
+    QVERIFY2(after > before, qPrintable(w.summaryLabel()->text()));
+    // A curve that is not monotonic is shown as invalid and never used.
+    points->item(1, 1)->setText("90");  // 30 % at 1 mm -> 90 %, above the 80 % at 2 mm
+    QVERIFY(!w.gsdEditor()->gsd().has_value());
+    QVERIFY2(w.summaryLabel()->text().startsWith("Invalid"), qPrintable(w.summaryLabel()->text()));
+    QVERIFY_THROWS_EXCEPTION(InputError, w.editedScene());
+    QVERIFY(!w.startJob(ui::PipelineJob::Pack));
+  }
+
+  void badParameterIsRefusedWithItsName() {
+    MainWindow w;
+    w.scenePanel()->field("specimen.porosity")->setText("1.5");
+    try {
+      w.editedScene();
+      QFAIL("accepted porosity 1.5");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("specimen.porosity"), e.what());
+    }
+  }
+
+  void runsASmallSceneThroughAllStages() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    QVERIFY(w.openScene(kSmallScene, &error));
+    QSignalSpy finished(&w, &MainWindow::jobFinished);
+    QVERIFY(w.startJob(ui::PipelineJob::RunAll));
+    QVERIFY(w.running());
+    const auto [ok, message] = waitForJob(w, finished, 120000);
+    QVERIFY2(ok, qPrintable(message));
+    QVERIFY(w.specimen() && w.state());
+    QCOMPARE(w.state()->particles.size(), w.specimen()->particles.size());
+    QCOMPARE(w.results()->pfNumberBars()->count(), 4);  // one bar per interval
+    double bars = 0;  // PF and LP bars together count every particle once
+    for (int i = 0; i < 4; ++i)
+      bars += w.results()->pfNumberBars()->at(i) + w.results()->lpNumberBars()->at(i);
+    QCOMPARE(bars, static_cast<double>(w.state()->particles.size()));
+    QVERIFY(w.results()->summaryLabel()->text().contains("Primary fabric"));
+    QVERIFY(w.results()->compactionSamples() > 0);
+    QCOMPARE(w.progressBar()->value(), w.progressBar()->maximum());
+    QTest::qWait(100);  // let the view draw the final frame
+    QVERIFY(w.view()->frame() != nullptr);
+    QVERIFY(!w.view()->frame()->contacts.empty());
+    QVERIFY(w.view()->framesDrawn() > 0);
+    QVERIFY(distinctColours(w.view()->grabFramebuffer()) > 20);
+    // SOILFABRIC_SCREENSHOT_DIR=dir keeps a picture of the window (for docs and review).
+    if (const QByteArray dir = qgetenv("SOILFABRIC_SCREENSHOT_DIR"); !dir.isEmpty())
+      QVERIFY(w.grab().save(QString::fromUtf8(dir) + "/main_window.png"));
+    // Clicking a histogram bar highlights its interval in the view.
+    emit w.results()->pfNumberBars()->clicked(0);
+    QCOMPARE(w.view()->options().highlight_interval.value_or(-1), 0);
+  }
+
+  void pauseHoldsAndStopEndsARun() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    // The default scene's compaction takes minutes: long enough to pause and stop.
+    QSignalSpy finished(&w, &MainWindow::jobFinished);
+    QVERIFY(w.startJob(ui::PipelineJob::RunAll));
+    QTRY_VERIFY_WITH_TIMEOUT(w.stageLabel()->text() == "compaction", 60000);
+    QTest::qWait(300);
+    w.pause(true);
+    QTest::qWait(200);  // let the worker reach its next check
+    const int held = w.progressBar()->value();
+    QTest::qWait(500);
+    QCOMPARE(w.progressBar()->value(), held);  // no progress while paused
+    w.pause(false);
+    QTest::qWait(300);
+    QElapsedTimer clock;
+    clock.start();
+    w.stop();
+    const auto [ok, message] = waitForJob(w, finished, 10000);
+    const qint64 latency = clock.elapsed();
+    qInfo("stop to finished: %lld ms", static_cast<long long>(latency));
+    QVERIFY2(ok, qPrintable(message));
+    QVERIFY2(message.contains("Stopped"), qPrintable(message));
+    QVERIFY(!w.running());
+    QVERIFY(w.view()->frame() != nullptr);  // the state so far stays in view
+    QVERIFY(latency < 2000);                // a stop that hangs is a failure
+  }
+
+  void opensResultFilesAndRefusesCorruptOnes() {
+    QTemporaryDir dir;
+    const Scene scene = loadScene(kSmallScene.toStdString());
+    const std::string path = dir.filePath("specimen.h5").toStdString();
+    writeResultFile(path, pipeline::specimenFile(pipeline::packScene(scene)));
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    QVERIFY2(w.openResult(QString::fromStdString(path), &error), qPrintable(error));
+    QVERIFY(w.specimen() != nullptr);
+    QCOMPARE(w.view()->frame()->particles.size(), w.specimen()->particles.size());
+    QTRY_VERIFY(w.view()->framesDrawn() > 0);
+    QCOMPARE(w.view()->scene().shown().particles, w.specimen()->particles.size());
+    QFile corrupt(dir.filePath("corrupt.h5"));
+    QVERIFY(corrupt.open(QIODevice::WriteOnly));
+    corrupt.write("not an HDF5 file at all");
+    corrupt.close();
+    QVERIFY(!w.openResult(corrupt.fileName(), &error));
+    QVERIFY(!error.isEmpty());
+    QCOMPARE(w.view()->frame()->particles.size(), w.specimen()->particles.size());  // kept
+  }
+
+  void savesTheSceneAndASnapshot() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.scenePanel()->field("specimen.porosity")->setText("0.4");
+    QTemporaryDir dir;
+    QString error;
+    QVERIFY2(w.saveScene(dir.filePath("s.json"), &error), qPrintable(error));
+    const Scene saved = loadScene(dir.filePath("s.json").toStdString());
+    QCOMPARE(saved.specimen.porosity, 0.4);
+    QVERIFY(saved == w.editedScene());
+    QVERIFY2(w.saveSnapshot(dir.filePath("view.png"), &error), qPrintable(error));
+    QImage png(dir.filePath("view.png"));
+    QCOMPARE(png.size(), w.view()->grabFramebuffer().size());
+  }
 };
 
-QTEST_MAIN(TestMainWindow)
+// QTEST_MAIN, with VTK's surface format set before the application exists (as in main).
+int main(int argc, char** argv) {
+  soilfabric::ui::VtkView::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  TestMainWindow test;
+  return QTest::qExec(&test, argc, argv);
+}
 #include "test_main_window.moc"

@@ -213,6 +213,13 @@ struct FabricScene::Impl {
     chain_bar->SetMaximumHeightInPixels(70);
     chain_bar->SetMaximumWidthInPixels(600);
 
+    // Nothing to explain before the first frame.
+    for (vtkProp* legend :
+         {static_cast<vtkProp*>(particle_bar.Get()), static_cast<vtkProp*>(chain_bar.Get()),
+          static_cast<vtkProp*>(category_box.Get()), static_cast<vtkProp*>(category_title.Get()),
+          static_cast<vtkProp*>(chain_title.Get())})
+      legend->VisibilityOff();
+
     // The triad follows the main camera's direction at a fixed size in the corner.
     axes_renderer->SetLayer(1);
     axes_renderer->SetViewport(0.0, 0.0, 0.16, 0.16);
@@ -398,7 +405,8 @@ struct FabricScene::Impl {
         o.colouring == ParticleColouring::Coordination || o.colouring == ParticleColouring::Force;
     if (!classes_same || !visibility_same || before.colouring != o.colouring ||
         before.loose != o.loose || (colours_depend_on_contacts && !contacts_same) ||
-        counts.particle_colours == 0)
+        before.highlight_interval != o.highlight_interval ||
+        before.highlight_class != o.highlight_class || counts.particle_colours == 0)
       rebuildParticleColours();
 
     const bool chains_wanted = o.chains && !f.contacts.empty();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/vec3.hpp"
+#include "model/particle_set.hpp"
 
 namespace soilfabric::render {
 
@@ -76,6 +77,10 @@ struct RenderOptions {
   bool axes = true;    ///< An x-y-z triad in the corner.
   ClipSettings clip;
   CameraSettings camera;
+  /// When set, particles of other intervals (0 = coarsest) are faded, and with
+  /// `highlight_class` also those of the interval in the other class.
+  std::optional<int> highlight_interval;
+  std::optional<FabricClass> highlight_class;
 
   /// The particle scale in effect (see particle_scale).
   double effectiveParticleScale() const { return particle_scale.value_or(chains ? 0.6 : 1.0); }

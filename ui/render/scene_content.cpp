@@ -159,6 +159,10 @@ std::vector<std::uint8_t> particleColours(const Frame& frame, const std::vector<
     // Fading keeps the picture opaque (cheap to draw) while letting the PF stand out.
     if (options.loose == LooseDisplay::Fade && p.fabric[i] == FabricClass::LooseParticle)
       c = blend(c, kBackgroundColour, 0.7);
+    if (options.highlight_interval &&
+        (p.interval[i] != *options.highlight_interval ||
+         (options.highlight_class && p.fabric[i] != *options.highlight_class)))
+      c = blend(c, kBackgroundColour, 0.85);
     const auto b = toBytes(c);
     bytes.insert(bytes.end(), b.begin(), b.end());
   }

@@ -1,0 +1,195 @@
+#include "scene_panel.hpp"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include "common/error.hpp"
+#include "scene/scene_reader.hpp"
+#include "scene/scene_writer.hpp"
+
+namespace soilfabric::ui {
+
+namespace {
+
+double parseNumber(const QLineEdit* edit, const QString& key) {
+  bool ok = false;
+  const double v = edit->text().trimmed().toDouble(&ok);
+  if (!ok)
+    throw InputError::field(key.toStdString(), edit->text().toStdString(), "must be a number");
+  return v;
+}
+
+QString shown(double v) { return QString::number(v, 'g', 6); }
+
+}  // namespace
+
+ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  auto group = [&](const QString& title) {
+    auto* box = new QGroupBox(title, this);
+    auto* form = new QFormLayout(box);
+    layout->addWidget(box);
+    return form;
+  };
+
+  QFormLayout* specimen = group(tr("Specimen"));
+  box_x_ = new QLineEdit(this);
+  box_y_ = new QLineEdit(this);
+  box_z_ = new QLineEdit(this);
+  auto* box_row = new QHBoxLayout;
+  for (QLineEdit* e : {box_x_, box_y_, box_z_}) {
+    e->setToolTip(tr("Box container edge lengths (specimen.container.box), mm, each > 0"));
+    box_row->addWidget(e);
+    connect(e, &QLineEdit::editingFinished, this, &ScenePanel::edited);
+  }
+  box_row->addWidget(new QLabel("mm", this));
+  specimen->addRow(tr("box x, y, z"), box_row);
+  addNumber(specimen, "specimen.porosity", tr("porosity"), "-", 1.0,
+            tr("Target porosity n of the specimen, 0 < n < 1"),
+            [](Scene& s) { return &s.specimen.porosity; });
+  addNumber(specimen, "specimen.density", tr("grain density"), "kg/m³", 1.0,
+            tr("Density of the solid grains, > 0"), [](Scene& s) { return &s.specimen.density; });
+  arrangement_ = new QComboBox(this);
+  arrangement_->setObjectName("arrangement");
+  arrangement_->addItems({"layer-wise", "discrete"});
+  arrangement_->setToolTip(
+      tr("Layer-wise (LA): coarse grains first, in layers; discrete (DA): "
+         "sizes mixed"));
+  specimen->addRow(tr("arrangement"), arrangement_);
+  fill_ = new QComboBox(this);
+  fill_->addItems({"complete", "original"});
+  fill_->setToolTip(tr("complete: every particle placed; original: the published front rules"));
+  specimen->addRow(tr("fill"), fill_);
+  seed_ = new QSpinBox(this);
+  seed_->setRange(0, 1 << 30);
+  seed_->setToolTip(tr("Random seed of the packing (specimen.seed)"));
+  specimen->addRow(tr("seed"), seed_);
+
+  QFormLayout* contact = group(tr("Contact law"));
+  addNumber(contact, "contact.kn", tr("normal stiffness Kn"), "N/m", 1.0, tr("> 0"),
+            [](Scene& s) { return &s.contact.kn; });
+  addNumber(contact, "contact.kt", tr("tangential stiffness Kt"), "N/m", 1.0, tr(">= 0"),
+            [](Scene& s) { return &s.contact.kt; });
+  addNumber(contact, "contact.gn", tr("normal damping Gn"), "1/s", 1.0,
+            tr("Viscous damping per effective mass, >= 0"), [](Scene& s) { return &s.contact.gn; });
+  addNumber(contact, "contact.gt", tr("tangential damping Gt"), "1/s", 1.0, tr(">= 0"),
+            [](Scene& s) { return &s.contact.gt; });
+  addNumber(contact, "contact.mu", tr("friction μ"), "-", 1.0, tr("Coulomb coefficient, >= 0"),
+            [](Scene& s) { return &s.contact.mu; });
+  addNumber(contact, "contact.beta", tr("rolling stiffness β"), "-", 1.0,
+            tr("Kr = β Kt; 0 turns rolling resistance off"),
+            [](Scene& s) { return &s.contact.beta; });
+  addNumber(contact, "contact.eta", tr("rolling cap η"), "-", 1.0,
+            tr("Rolling moment capped at η μ |Fn| R"), [](Scene& s) { return &s.contact.eta; });
+
+  QFormLayout* time = group(tr("Time and stop"));
+  addNumber(time, "time.dt_safety", tr("time step fraction"), "-", 1.0,
+            tr("Automatic step as a fraction of sqrt(m_min / k_max), 0 < f <= 1"),
+            [](Scene& s) { return &s.time.dt_safety; });
+  addNumber(time, "time.t_end", tr("time limit"), "ms", 1e-3,
+            tr("Safety limit of the compaction (simulated time), > 0"),
+            [](Scene& s) { return &s.time.t_end; });
+  addNumber(time, "stop.kinetic_energy", tr("kinetic energy limit"), "J", 1.0,
+            tr("Settled below this kinetic energy, > 0"),
+            [](Scene& s) { return &s.stop.kinetic_energy; });
+
+  QFormLayout* oedometer = group(tr("Oedometer"));
+  mode_ = new QComboBox(this);
+  mode_->addItems({"stress", "velocity"});
+  mode_->setToolTip(tr("stress: servo to the target; velocity: set piston speed"));
+  oedometer->addRow(tr("piston"), mode_);
+  auto oedo = [](Scene& s) -> OedometerSection& {
+    if (!s.oedometer) s.oedometer = OedometerSection{};
+    return *s.oedometer;
+  };
+  addNumber(oedometer, "oedometer.stress", tr("vertical stress"), "kPa", 1e3,
+            tr("Target vertical stress, > 0"), [oedo](Scene& s) { return &oedo(s).stress; });
+  addNumber(oedometer, "oedometer.tolerance", tr("stress tolerance"), "-", 1.0,
+            tr("Held when within this fraction of the target"),
+            [oedo](Scene& s) { return &oedo(s).tolerance; });
+  addNumber(oedometer, "oedometer.max_velocity", tr("piston speed limit"), "m/s", 1.0,
+            tr("Largest piston speed of the servo, > 0"),
+            [oedo](Scene& s) { return &oedo(s).max_velocity; });
+
+  QFormLayout* fabric = group(tr("Primary fabric"));
+  min_contacts_ = new QSpinBox(this);
+  min_contacts_->setRange(1, 100);
+  min_contacts_->setToolTip(tr("Load-carrying contacts a PF particle needs (fabric.min_contacts)"));
+  fabric->addRow(tr("min contacts"), min_contacts_);
+  addNumber(fabric, "fabric.force_threshold", tr("force threshold"), "N", 1.0,
+            tr("A contact carries load above this normal force"),
+            [](Scene& s) { return &s.fabric.force_threshold; });
+  layout->addStretch(1);
+
+  for (QComboBox* c : {arrangement_, fill_, mode_})
+    connect(c, &QComboBox::currentIndexChanged, this, &ScenePanel::edited);
+  for (QSpinBox* s : {seed_, min_contacts_})
+    connect(s, &QSpinBox::valueChanged, this, &ScenePanel::edited);
+}
+
+QLineEdit* ScenePanel::addNumber(QFormLayout* form, const QString& key, const QString& label,
+                                 const QString& unit, double scale, const QString& tip,
+                                 std::function<double*(Scene&)> target) {
+  auto* edit = new QLineEdit(this);
+  edit->setObjectName(key);
+  edit->setToolTip(QString("%1 (%2)").arg(tip, key));
+  auto* row = new QHBoxLayout;
+  row->addWidget(edit);
+  row->addWidget(new QLabel(unit, this));
+  form->addRow(label, row);
+  numbers_.push_back({key, edit, scale, std::move(target)});
+  connect(edit, &QLineEdit::editingFinished, this, &ScenePanel::edited);
+  return edit;
+}
+
+QLineEdit* ScenePanel::field(const QString& key) const {
+  for (const NumberField& f : numbers_)
+    if (f.key == key) return f.edit;
+  return nullptr;
+}
+
+void ScenePanel::setScene(const Scene& scene) {
+  base_ = scene;
+  if (!base_.oedometer) base_.oedometer = OedometerSection{};
+  const QSignalBlocker blocks[] = {QSignalBlocker(arrangement_), QSignalBlocker(fill_),
+                                   QSignalBlocker(mode_), QSignalBlocker(seed_),
+                                   QSignalBlocker(min_contacts_)};
+  const Vec3 e = scene.specimen.container.extent();
+  box_x_->setText(shown(e.x() * 1e3));
+  box_y_->setText(shown(e.y() * 1e3));
+  box_z_->setText(shown(e.z() * 1e3));
+  const bool box = scene.specimen.container.shape() == Container::Shape::Box;
+  for (QLineEdit* edit : {box_x_, box_y_, box_z_}) edit->setEnabled(box);
+  arrangement_->setCurrentIndex(scene.specimen.arrangement == Arrangement::LayerWise ? 0 : 1);
+  fill_->setCurrentIndex(scene.specimen.fill == PackingFill::Complete ? 0 : 1);
+  mode_->setCurrentIndex(base_.oedometer->mode == PistonMode::Stress ? 0 : 1);
+  seed_->setValue(static_cast<int>(scene.specimen.seed));
+  min_contacts_->setValue(scene.fabric.min_contacts);
+  for (const NumberField& f : numbers_) f.edit->setText(shown(*f.target(base_) / f.scale));
+}
+
+Scene ScenePanel::scene() const {
+  Scene s = base_;
+  if (s.specimen.container.shape() == Container::Shape::Box) {
+    s.specimen.container =
+        Container::box(Vec3(parseNumber(box_x_, "specimen.container.box") * 1e-3,
+                            parseNumber(box_y_, "specimen.container.box") * 1e-3,
+                            parseNumber(box_z_, "specimen.container.box") * 1e-3));
+  }
+  s.specimen.arrangement =
+      arrangement_->currentIndex() == 0 ? Arrangement::LayerWise : Arrangement::Discrete;
+  s.specimen.fill = fill_->currentIndex() == 0 ? PackingFill::Complete : PackingFill::Original;
+  s.specimen.seed = static_cast<std::uint64_t>(seed_->value());
+  s.fabric.min_contacts = min_contacts_->value();
+  s.oedometer->mode = mode_->currentIndex() == 0 ? PistonMode::Stress : PistonMode::Velocity;
+  for (const NumberField& f : numbers_) *f.target(s) = parseNumber(f.edit, f.key) * f.scale;
+  // The scene reader checks every range and names the key, as for a scene file.
+  return parseScene(dumpScene(s), "the scene panel");
+}
+
+}  // namespace soilfabric::ui
