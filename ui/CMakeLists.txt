@@ -8,6 +8,8 @@ add_library(soilfabric_ui STATIC
   scene_panel.hpp
   results_panel.cpp
   results_panel.hpp
+  replay_panel.cpp
+  replay_panel.hpp
   pipeline_worker.cpp
   pipeline_worker.hpp
   frame_mailbox.hpp

@@ -26,6 +26,7 @@
 #include "io/result_file.hpp"
 #include "io/result_frame.hpp"
 #include "render_info.hpp"
+#include "replay_panel.hpp"
 #include "results_panel.hpp"
 #include "scene/default_scene.hpp"
 #include "scene/scene_reader.hpp"
@@ -76,6 +77,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   results_dock->setWidget(results_);
   addDockWidget(Qt::BottomDockWidgetArea, results_dock);
 
+  replay_ = new ReplayPanel(this);
+  auto* replay_dock = new QDockWidget(tr("Replay"), this);
+  replay_dock->setObjectName("replayDock");
+  replay_dock->setWidget(replay_);
+  addDockWidget(Qt::BottomDockWidgetArea, replay_dock);
+  connect(replay_, &ReplayPanel::frameChosen, this, [this](std::shared_ptr<const Frame> frame) {
+    if (!running_) view_->showFrame(std::move(frame), view_->options());
+  });
+
   buildActions();
   buildViewBar();
 
@@ -86,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(worker_, &PipelineWorker::compactionSample, results_, &ResultsPanel::addCompactionSample);
   connect(worker_, &PipelineWorker::packed, this, [this](ResultPointer specimen, QString summary) {
     specimen_ = specimen;
+    replay_->setSpecimen(specimen);
     state_.reset();
     report_.reset();
     results_->showReport(nullptr);
@@ -95,6 +106,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(worker_, &PipelineWorker::compacted, this, [this](ResultPointer state, QString summary) {
     state_ = state;
     report_.reset();
+    // The final state always ends the replay, even of a run too short for live frames.
+    auto last = std::make_shared<Frame>(frameFromResult(*state));
+    last->stage = "compaction";
+    replay_->record(last);
     statusBar()->showMessage(tr("Compaction: %1").arg(summary));
   });
   connect(worker_, &PipelineWorker::analysed, this,
@@ -109,6 +124,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           });
   connect(worker_, &PipelineWorker::finished, this, &MainWindow::onFinished);
   connect(results_, &ResultsPanel::intervalSelected, this, &MainWindow::highlightInterval);
+  connect(view_, &VtkView::particlePicked, this, &MainWindow::describeParticle);
   connect(panel_, &ScenePanel::edited, this, [this] {
     try {
       gsd_->setSpecimen(panel_->scene().specimen);
@@ -237,6 +253,23 @@ void MainWindow::highlightInterval(int index, FabricClass fabric) {
       tr("Highlighted: interval %1, %2 particles").arg(index).arg(fabricClassName(fabric)));
 }
 
+void MainWindow::describeParticle(int id) {
+  const std::shared_ptr<const Frame> frame = view_->frame();
+  if (!frame || id < 0 || static_cast<std::size_t>(id) >= frame->particles.size()) return;
+  const ParticleSet& p = frame->particles;
+  const auto i = static_cast<std::size_t>(id);
+  int contacts = 0;
+  for (const ContactRow& c : frame->contacts)
+    if (c.fn > 0 && (c.a == id || c.b == id)) ++contacts;
+  const char* fabric = fabricClassName(p.fabric[i]);
+  statusBar()->showMessage(tr("Particle %1: d %2 mm, interval %3, %4, %5 contacts with fn > 0")
+                               .arg(id)
+                               .arg(2e3 * p.radius[i], 0, 'g', 4)
+                               .arg(p.interval[i])
+                               .arg(*fabric ? QString(fabric) : tr("not analysed"))
+                               .arg(contacts));
+}
+
 QTableWidget* MainWindow::intervalTable() const { return gsd_->intervalTable(); }
 QLabel* MainWindow::summaryLabel() const { return gsd_->summaryLabel(); }
 
@@ -291,6 +324,7 @@ bool MainWindow::openResult(const QString& path, QString* error) {
     results_->showReport(nullptr);
     if (file->stage == "packing") {
       specimen_ = file;
+      replay_->setSpecimen(file);
       state_.reset();
       gsd_->showRealised(file.get());
     } else {
@@ -345,7 +379,10 @@ bool MainWindow::startJob(PipelineJob job) {
     colouring_->setCurrentIndex(static_cast<int>(render::ParticleColouring::Interval));
     view_->setCameraPreset(view_->options().camera.preset);
   }
-  if (job == PipelineJob::Compact || job == PipelineJob::RunAll) results_->startCompaction();
+  if (job == PipelineJob::Compact || job == PipelineJob::RunAll) {
+    results_->startCompaction();
+    replay_->clearRecording();
+  }
   setRunning(true);
   current_stage_.clear();
   ResultPointer specimen = specimen_, state = state_;
@@ -373,6 +410,7 @@ void MainWindow::stop() {
 void MainWindow::setRunning(bool running) {
   running_ = running;
   for (QAction* a : {pack_, compact_, analyse_, run_all_}) a->setEnabled(!running);
+  replay_->setEnabled(!running);  // live frames own the view while a job runs
   pause_->setEnabled(running);
   stop_->setEnabled(running);
   if (!running) {

@@ -26,6 +26,7 @@ class QTimer;
 namespace soilfabric::ui {
 
 class GsdEditor;
+class ReplayPanel;
 class ResultsPanel;
 class ScenePanel;
 class VtkView;
@@ -62,6 +63,7 @@ class MainWindow : public QMainWindow {
   ScenePanel* scenePanel() const { return panel_; }
   VtkView* view() const { return view_; }
   ResultsPanel* results() const { return results_; }
+  ReplayPanel* replay() const { return replay_; }
   QProgressBar* progressBar() const { return progress_; }
   QLabel* stageLabel() const { return stage_label_; }
   QTableWidget* intervalTable() const;
@@ -89,11 +91,13 @@ class MainWindow : public QMainWindow {
   void snapshotDialog();
   void showAbout();
   void highlightInterval(int index, FabricClass fabric);
+  void describeParticle(int id);
 
   GsdEditor* gsd_ = nullptr;
   ScenePanel* panel_ = nullptr;
   VtkView* view_ = nullptr;
   ResultsPanel* results_ = nullptr;
+  ReplayPanel* replay_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* stage_label_ = nullptr;
   QLabel* eta_label_ = nullptr;

@@ -185,8 +185,24 @@ void VtkView::forwardMouse(QMouseEvent* event, bool press, bool release) {
   i->InvokeEvent(id);
 }
 
-void VtkView::mousePressEvent(QMouseEvent* event) { forwardMouse(event, true, false); }
-void VtkView::mouseReleaseEvent(QMouseEvent* event) { forwardMouse(event, false, true); }
+void VtkView::mousePressEvent(QMouseEvent* event) {
+  press_position_ = event->position().toPoint();
+  forwardMouse(event, true, false);
+}
+
+void VtkView::mouseReleaseEvent(QMouseEvent* event) {
+  forwardMouse(event, false, true);
+  // A click, not a drag: say which particle is under it.
+  if (event->button() == Qt::LeftButton &&
+      (event->position().toPoint() - press_position_).manhattanLength() <= 3) {
+    if (const auto id = particleAt(event->position().toPoint())) emit particlePicked(*id);
+  }
+}
+
+std::optional<std::int32_t> VtkView::particleAt(const QPoint& pos) {
+  const qreal ratio = devicePixelRatioF();
+  return vtk_->scene.pick(pos.x() * ratio, (height() - 1 - pos.y()) * ratio);
+}
 void VtkView::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, false, false); }
 
 void VtkView::wheelEvent(QWheelEvent* event) {

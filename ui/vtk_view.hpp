@@ -7,7 +7,9 @@
 
 #include <QOpenGLWidget>
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "model/frame.hpp"
 #include "render_options.hpp"
@@ -44,8 +46,15 @@ class VtkView : public QOpenGLWidget {
   /// The scene (for tests: what is shown, rebuild counts).
   render::FabricScene& scene();
 
+  /// Picks the particle under widget position `pos` (logical pixels), as a click does.
+  std::optional<std::int32_t> particleAt(const QPoint& pos);
+
   /// Frames drawn since construction.
   int framesDrawn() const { return frames_drawn_; }
+
+ signals:
+  /// A click (press and release without moving) on particle `id`.
+  void particlePicked(int id);
 
  protected:
   void initializeGL() override;
@@ -64,6 +73,7 @@ class VtkView : public QOpenGLWidget {
   std::shared_ptr<const Frame> frame_;
   render::RenderOptions options_;
   int frames_drawn_ = 0;
+  QPoint press_position_;
   QMetaObject::Connection context_destroyed_;
 };
 

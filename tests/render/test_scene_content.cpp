@@ -164,6 +164,21 @@ class TestSceneContent : public QObject {
     QCOMPARE(c.view_up, Vec3(0, 1, 0));
   }
 
+  void pickingFindsTheFirstSphereOnTheRay() {
+    const auto frame = test::syntheticFrame();
+    std::vector<std::int32_t> all(125);
+    for (int i = 0; i < 125; ++i) all[static_cast<std::size_t>(i)] = i;
+    const Vec3 row(0.0, -0.004, -0.004);  // the bottom front row, ids 0..4 along +x
+    QCOMPARE(pickParticle(*frame, all, 1.0, row - Vec3(1, 0, 0), Vec3(1, 0, 0)).value_or(-1), 0);
+    QCOMPARE(pickParticle(*frame, all, 1.0, row + Vec3(1, 0, 0), Vec3(-2, 0, 0)).value_or(-1), 4);
+    QVERIFY(
+        !pickParticle(*frame, all, 1.0, Vec3(0, -0.0049, -0.0049) - Vec3(1, 0, 0), Vec3(1, 0, 0)));
+    const std::vector<std::int32_t> without_first{1, 2, 3, 4};  // hidden ones are not picked
+    QCOMPARE(
+        pickParticle(*frame, without_first, 1.0, row - Vec3(1, 0, 0), Vec3(1, 0, 0)).value_or(-1),
+        1);
+  }
+
   void optionNamesRoundTripAndBadNamesAreRefused() {
     for (auto c : {ParticleColouring::Interval, ParticleColouring::Fabric,
                    ParticleColouring::Coordination, ParticleColouring::Force})

@@ -3,11 +3,15 @@
 // and Stop ends a run, result files open, scenes and snapshots are saved.
 #include <QtTest>
 
+#include <vtkRenderer.h>
 #include <QBarSet>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
+#include <QSlider>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 
@@ -17,6 +21,7 @@
 #include "io/result_file.hpp"
 #include "main_window.hpp"
 #include "pipeline/pipeline_stages.hpp"
+#include "replay_panel.hpp"
 #include "results_panel.hpp"
 #include "scene/scene_reader.hpp"
 #include "scene_panel.hpp"
@@ -139,6 +144,33 @@ class TestMainWindow : public QObject {
     // SOILFABRIC_SCREENSHOT_DIR=dir keeps a picture of the window (for docs and review).
     if (const QByteArray dir = qgetenv("SOILFABRIC_SCREENSHOT_DIR"); !dir.isEmpty())
       QVERIFY(w.grab().save(QString::fromUtf8(dir) + "/main_window.png"));
+    // Clicking on a particle names it in the status bar.
+    {
+      QSignalSpy picked(w.view(), &ui::VtkView::particlePicked);
+      const Vec3 centre = w.view()->frame()->particles.position[0];
+      vtkRenderer* renderer = w.view()->scene().renderer();
+      renderer->SetWorldPoint(centre.x(), centre.y(), centre.z(), 1.0);
+      renderer->WorldToDisplay();
+      const double* d = renderer->GetDisplayPoint();
+      const qreal ratio = w.view()->devicePixelRatioF();
+      const QPoint at(static_cast<int>(d[0] / ratio),
+                      w.view()->height() - 1 - static_cast<int>(d[1] / ratio));
+      QTest::mouseClick(w.view(), Qt::LeftButton, Qt::NoModifier, at);
+      QCOMPARE(picked.count(), 1);  // particle 0 or one in front of it
+      QVERIFY2(w.statusBar()->currentMessage().startsWith("Particle"),
+               qPrintable(w.statusBar()->currentMessage()));
+    }
+    // Teaching mode: the packing order and the compaction frames replay.
+    ui::ReplayPanel* replay = w.replay();
+    QVERIFY(replay->recordedFrames() > 0);
+    replay->mode()->setCurrentIndex(0);
+    QCOMPARE(replay->slider()->maximum(), static_cast<int>(w.specimen()->particles.size()));
+    replay->slider()->setValue(10);
+    QCOMPARE(w.view()->frame()->particles.size(), std::size_t(10));
+    QCOMPARE(w.view()->frame()->particles.position[9], w.specimen()->particles.position[9]);
+    replay->mode()->setCurrentIndex(1);
+    replay->slider()->setValue(0);
+    QCOMPARE(w.view()->frame()->stage, std::string("compaction"));
     // Clicking a histogram bar highlights its interval in the view.
     emit w.results()->pfNumberBars()->clicked(0);
     QCOMPARE(w.view()->options().highlight_interval.value_or(-1), 0);

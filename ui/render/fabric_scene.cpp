@@ -465,6 +465,21 @@ void FabricScene::addTo(vtkRenderWindow* window) {
 
 vtkRenderer* FabricScene::renderer() { return impl_->renderer; }
 
+std::optional<std::int32_t> FabricScene::pick(double x, double y) {
+  if (!impl_->frame) return std::nullopt;
+  vtkRenderer* r = impl_->renderer;
+  // The ray through the pixel, from the near to the far clipping plane.
+  auto world = [r, x, y](double depth) {
+    r->SetDisplayPoint(x, y, depth);
+    r->DisplayToWorld();
+    const double* p = r->GetWorldPoint();
+    return Vec3(p[0] / p[3], p[1] / p[3], p[2] / p[3]);
+  };
+  const Vec3 near = world(0.0), far = world(1.0);
+  return pickParticle(*impl_->frame, impl_->visible, impl_->options.effectiveParticleScale(), near,
+                      far - near);
+}
+
 const FabricScene::RebuildCounts& FabricScene::rebuildCounts() const { return impl_->counts; }
 
 FabricScene::Shown FabricScene::shown() const {

@@ -9,7 +9,9 @@
 /// shown ones and rebuilds only the layers whose inputs changed (walls and radii rarely
 /// do); chain geometry is built only when chains are shown; hidden layers cost nothing.
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "model/frame.hpp"
 #include "render_options.hpp"
@@ -37,6 +39,10 @@ class FabricScene {
   /// Adds the scene's renderers (main and the corner axes) to `window`.
   void addTo(vtkRenderWindow* window);
   vtkRenderer* renderer();
+
+  /// The drawn particle under display pixel (x, y), origin at the bottom left, in the
+  /// renderer's pixels; nullopt for none.
+  std::optional<std::int32_t> pick(double x, double y);
 
   /// How often each layer was rebuilt since construction (for tests and benchmarks).
   struct RebuildCounts {

@@ -315,3 +315,30 @@ Bounds frameBounds(const Frame& frame) {
 }
 
 }  // namespace soilfabric::render
+
+namespace soilfabric::render {
+
+std::optional<std::int32_t> pickParticle(const Frame& frame, const std::vector<std::int32_t>& ids,
+                                         double scale, const Vec3& origin, const Vec3& direction) {
+  const double length = direction.norm();
+  if (!(length > 0.0)) return std::nullopt;
+  const Vec3 u = direction / length;
+  std::optional<std::int32_t> best;
+  double best_t = std::numeric_limits<double>::max();
+  for (std::int32_t id : ids) {
+    const std::size_t i = static_cast<std::size_t>(id);
+    const double r = scale * frame.particles.radius[i];
+    const Vec3 c = frame.particles.position[i] - origin;
+    const double along = c.dot(u);
+    const double miss2 = c.squaredNorm() - along * along;  // squared distance ray-centre
+    if (miss2 > r * r) continue;
+    const double t = along - std::sqrt(r * r - miss2);  // entry point
+    if (t >= 0.0 && t < best_t) {
+      best_t = t;
+      best = id;
+    }
+  }
+  return best;
+}
+
+}  // namespace soilfabric::render

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,5 +97,14 @@ struct WallQuad {
 /// bound (the particles' extent where a side has no wall); others a square of the
 /// particles' diagonal around the point nearest the particles' centre.
 std::vector<WallQuad> wallQuads(const Frame& frame);
+
+}  // namespace soilfabric::render
+
+namespace soilfabric::render {
+
+/// The drawn particle first hit by the ray from `origin` along `direction` (m; direction
+/// need not be unit), among `ids` drawn at `scale` x their radius; nullopt if none is hit.
+std::optional<std::int32_t> pickParticle(const Frame& frame, const std::vector<std::int32_t>& ids,
+                                         double scale, const Vec3& origin, const Vec3& direction);
 
 }  // namespace soilfabric::render
