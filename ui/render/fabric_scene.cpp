@@ -380,7 +380,9 @@ struct FabricScene::Impl {
 
   void show(std::shared_ptr<const Frame> next, const RenderOptions& o) {
     const bool first = !frame;
-    const Frame* old = frame.get();
+    // Keep the shown frame alive until it has been compared with the new one.
+    const std::shared_ptr<const Frame> previous = std::move(frame);
+    const Frame* old = previous.get();
     const RenderOptions before = options;
     frame = std::move(next);
     options = o;
