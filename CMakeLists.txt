@@ -30,7 +30,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingAnnotation
-  RenderingFreeType IOImage InteractionStyle)
+  RenderingFreeType IOImage InteractionStyle ChartsCore RenderingContext2D
+  RenderingContextOpenGL2)
 
 if(SOILFABRIC_BUILD_GUI OR SOILFABRIC_BUILD_TESTS)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Charts Test)

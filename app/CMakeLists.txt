@@ -13,6 +13,8 @@ add_library(soilfabric_cli_commands STATIC
   cli/command_run.cpp
   cli/command_snapshot.cpp
   cli/snapshots.cpp
+  cli/command_study.cpp
+  cli/study_figures.cpp
 )
 target_include_directories(soilfabric_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(soilfabric_cli_commands PUBLIC soilfabric_core soilfabric_render_offscreen

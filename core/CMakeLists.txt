@@ -6,6 +6,17 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SOILFABRIC_DEFA
 file(READ ${SOILFABRIC_DEFAULT_SCENE_FILE} SOILFABRIC_DEFAULT_SCENE)
 configure_file(scene/default_scene.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/default_scene.hpp @ONLY)
+# The study's grading presets, embedded the same way.
+foreach(preset IN ITEMS NG20:ng-cu2.0 NG25:ng-cu2.5 WG30:wg-cu3.0 WG35:wg-cu3.5)
+  string(REPLACE ":" ";" parts ${preset})
+  list(GET parts 0 key)
+  list(GET parts 1 name)
+  set(file ${PROJECT_SOURCE_DIR}/resources/scenes/${name}.json)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(READ ${file} SOILFABRIC_PRESET_${key})
+endforeach()
+configure_file(scene/study_presets.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/scene/study_presets.hpp @ONLY)
 
 add_library(soilfabric_core STATIC
   common/error.cpp
@@ -44,6 +55,7 @@ add_library(soilfabric_core STATIC
   packing/tangent_sphere.cpp
   packing/trilateration.cpp
   scene/scene.cpp
+  study/study.cpp
   scene/json_fields.cpp
   scene/scene_reader.cpp
   scene/scene_writer.cpp

@@ -32,6 +32,8 @@ soilfabric_add_qtest(test_sequential_packing SOURCES core/test_sequential_packin
   LIBS soilfabric_core LABELS unit regression)
 soilfabric_add_qtest(test_fabric_analysis SOURCES core/test_fabric_analysis.cpp
   LIBS soilfabric_core LABELS unit validation)
+soilfabric_add_qtest(test_study SOURCES core/test_study.cpp
+  LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_compaction SOURCES validation/test_compaction.cpp
   LIBS soilfabric_core LABELS validation)
 soilfabric_add_qtest(test_dem_contact SOURCES validation/test_dem_contact.cpp

@@ -98,6 +98,27 @@ const std::vector<Command>& commands() {
        "                             keep particles within W/2 of C (default a quarter of\n"
        "                             the specimen)\n",
        runSnapshotCommand},
+      {"study", "the original study: presets x arrangements x fills x seeds, tables and figures",
+       "usage: soilfabric-cli study [--out DIR] [--seeds N] [--scale S] [--presets LIST]\n"
+       "                            [--arrangements LIST] [--fills LIST] [--t-end T]\n"
+       "                            [--figures on|off]\n"
+       "  Packs, compacts and analyses every case of the original study: the grading\n"
+       "  presets ng-cu2.0, ng-cu2.5, wg-cu3.0, wg-cu3.5 x layer-wise and discrete x\n"
+       "  original and complete fill x seeds 1..N, each with the preset's parameters. A\n"
+       "  finished run is kept in DIR/runs/NAME/ (scene.json, state.h5, report.json,\n"
+       "  run.json), so an interrupted study resumes where it stopped. Writes\n"
+       "  study_runs.csv, study_summary.csv (mean and standard deviation over seeds),\n"
+       "  study_contributions.csv, study.md and the figures pf_number_vs_cu.png,\n"
+       "  pf_mass_vs_cu.png, overlap_zone_vs_cu.png and contributions_PRESET.png.\n"
+       "  --out DIR        (default ./study)\n"
+       "  --seeds N        seeds per case (default 3)\n"
+       "  --scale S        container edges x S (default 1: the presets' 20 mm box)\n"
+       "  --presets LIST   comma-separated subset of the presets\n"
+       "  --arrangements   layer-wise,discrete (default both)\n"
+       "  --fills          original,complete (default both)\n"
+       "  --t-end T        time limit of every compaction (s), instead of the presets'\n"
+       "  The full study at scale 1 takes days on a 2-core machine: docs/study.md.\n",
+       runStudyCommand},
   };
   return table;
 }

@@ -17,6 +17,7 @@ int runPackCommand(const Args& args);
 int runRunCommand(const Args& args);
 int runSimulateCommand(const Args& args);
 int runSnapshotCommand(const Args& args);
+int runStudyCommand(const Args& args);
 
 /// One row of the subcommand table.
 struct Command {

@@ -10,7 +10,9 @@ FabricReport makeFabricReport(const ResultFile& state, const FabricCriterion& cr
         "the file to analyse holds no grading curve (/gsd): it must come from "
         "pack, compact or run");
   }
-  if (state.contacts.empty()) {
+  // A compacted state may have no contacts left (a few grains in a large cell): then no
+  // particle carries load. Anything else without contacts was never compacted.
+  if (state.contacts.empty() && state.stage != "compaction") {
     throw InputError(
         "the file to analyse holds no contacts (/contacts): analyse a compacted "
         "state (compact or run), not a packed specimen");

@@ -391,6 +391,36 @@ class TestCli : public QObject {
     QVERIFY(!QFile::exists(dir.filePath("s.png")));
   }
 
+  void studyWritesTablesAndFiguresAndResumes() {
+    QTemporaryDir dir;
+    const QStringList args{"study",    "--out",   dir.filePath("s"), "--presets", "ng-cu2.0",
+                           "--scale",  "0.2",     "--seeds",         "2",         "--arrangements",
+                           "discrete", "--fills", "complete",        "--t-end",   "0.0003"};
+    const CliResult first = runCli(args, true);
+    QVERIFY2(first.exit_code == 0, qPrintable(first.err));
+    for (const char* f : {"study_runs.csv", "study_summary.csv", "study_contributions.csv",
+                          "study.md", "runs/ng-cu2.0_discrete_complete_seed-2/state.h5",
+                          "runs/ng-cu2.0_discrete_complete_seed-2/run.json"})
+      QVERIFY2(QFile::exists(dir.filePath(QString("s/") + f)), f);
+    for (const char* f : {"pf_number_vs_cu.png", "pf_mass_vs_cu.png", "overlap_zone_vs_cu.png",
+                          "contributions_ng-cu2.0.png"})
+      QCOMPARE(pngSize(dir.filePath(QString("s/") + f)), std::make_pair(1000, 700));
+    QFile runs(dir.filePath("s/study_runs.csv"));
+    QVERIFY(runs.open(QIODevice::ReadOnly));
+    QCOMPARE(runs.readAll().count('\n'), 3);  // header and two seeds
+    QFile summary(dir.filePath("s/study_summary.csv"));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    const QByteArray before = summary.readAll();
+    summary.close();
+    // Again: the finished runs are taken as they are, and the tables come out the same.
+    const CliResult again = runCli(args, true);
+    QCOMPARE(again.exit_code, 0);
+    QCOMPARE(again.err.count("done before"), 2);
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    QVERIFY(summary.readAll() == before);
+    QCOMPARE(runCli({"study", "--presets", "ng-cu9"}).exit_code, 2);
+  }
+
   void analyseAndCompactRefuseWrongInput() {
     QTemporaryDir dir;
     const QString scene = writeFile(dir, "small.json", kSmallScene);

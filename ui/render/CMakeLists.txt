@@ -23,8 +23,11 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 add_library(soilfabric_render_offscreen STATIC
   offscreen/offscreen_renderer.cpp
   offscreen/snapshot.cpp
+  offscreen/chart_image.cpp
 )
 target_include_directories(soilfabric_render_offscreen PUBLIC ${OSMESA_INCLUDE_DIR})
+# Charts draw through the 2D context back end, which registers itself like the 3D one.
+vtk_module_autoinit(TARGETS soilfabric_render_offscreen MODULES ${VTK_LIBRARIES})
 target_link_libraries(soilfabric_render_offscreen
   PUBLIC soilfabric_render ${OSMESA_LIBRARY}
   PRIVATE soilfabric_warnings)

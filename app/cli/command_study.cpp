@@ -1,0 +1,256 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/arguments.hpp"
+#include "cli/commands.hpp"
+#include "cli/stages.hpp"
+#include "cli/study_figures.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "io/atomic_file.hpp"
+#include "io/fabric_report_json.hpp"
+#include "io/result_file.hpp"
+#include "pipeline/pipeline_stages.hpp"
+#include "scene/scene_writer.hpp"
+#include "scene/study_presets.hpp"
+#include "study/study.hpp"
+
+namespace soilfabric::cli {
+
+namespace {
+
+using nlohmann::json;
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
+// A run's figures as stored in runs/NAME/run.json, so an interrupted study resumes.
+json runToJson(const study::StudyRun& r) {
+  json intervals = json::array();
+  for (const analysis::IntervalFabric& i : r.intervals) {
+    intervals.push_back({{"index", i.interval.index},
+                         {"d", i.interval.d},
+                         {"count", i.count},
+                         {"pf_count", i.pf_count},
+                         {"mass", i.mass},
+                         {"pf_mass", i.pf_mass}});
+  }
+  return {{"run", r.study_case.runName()},
+          {"particles", r.particles},
+          {"asked", r.asked},
+          {"packed_porosity", r.packed_porosity},
+          {"compaction_end", r.compaction_end},
+          {"final_time", r.final_time},
+          {"pf_fraction_number", r.pf_fraction_number},
+          {"pf_fraction_mass", r.pf_fraction_mass},
+          {"coordination_number", r.coordination_number},
+          {"overlap",
+           {{"exists", r.overlap.exists},
+            {"d_from", r.overlap.d_from},
+            {"d_to", r.overlap.d_to},
+            {"mass_percent", r.overlap.mass_percent}}},
+          {"intervals", intervals},
+          {"seconds", r.seconds}};
+}
+
+// The stored run, or false if there is none (or it is unreadable: it runs again).
+bool runFromJson(const std::string& path, study::StudyRun& r) {
+  std::ifstream in(path);
+  if (!in) return false;
+  try {
+    const json j = json::parse(in);
+    if (j.at("run").get<std::string>() != r.study_case.runName()) return false;
+    r.particles = j.at("particles");
+    r.asked = j.at("asked");
+    r.packed_porosity = j.at("packed_porosity");
+    r.compaction_end = j.at("compaction_end");
+    r.final_time = j.at("final_time");
+    r.pf_fraction_number = j.at("pf_fraction_number");
+    r.pf_fraction_mass = j.at("pf_fraction_mass");
+    r.coordination_number = j.at("coordination_number");
+    r.overlap.exists = j.at("overlap").at("exists");
+    r.overlap.d_from = j.at("overlap").at("d_from");
+    r.overlap.d_to = j.at("overlap").at("d_to");
+    r.overlap.mass_percent = j.at("overlap").at("mass_percent");
+    for (const json& i : j.at("intervals")) {
+      analysis::IntervalFabric f;
+      f.interval.index = i.at("index");
+      f.interval.d = i.at("d");
+      f.count = i.at("count");
+      f.pf_count = i.at("pf_count");
+      f.mass = i.at("mass");
+      f.pf_mass = i.at("pf_mass");
+      r.intervals.push_back(f);
+    }
+    r.seconds = j.at("seconds");
+    return true;
+  } catch (const json::exception&) {
+    return false;
+  }
+}
+
+study::StudyRun runCase(const study::StudyCase& c, const std::filesystem::path& dir) {
+  const auto start = std::chrono::steady_clock::now();
+  study::StudyRun run;
+  run.study_case = c;
+  const pipeline::PackedSpecimen packed = pipeline::packScene(c.scene);
+  const ResultFile specimen = pipeline::specimenFile(packed);
+  run.asked = packed.report.asked;
+  run.particles = packed.report.placed;
+  run.packed_porosity = packed.report.measures.porosity;
+  pipeline::CompactedState compacted = pipeline::compactSpecimen(c.scene, specimen);
+  ResultFile& state = compacted.state;
+  run.compaction_end = state.compaction_end;
+  run.final_time = state.time_series.time.empty() ? 0.0 : state.time_series.time.back();
+  const analysis::FabricReport report =
+      pipeline::analyseState(state, analysis::FabricCriterion::fromScene(c.scene.fabric));
+  run.pf_fraction_number = report.fabric.pfFractionNumber();
+  run.pf_fraction_mass = report.fabric.pfFractionMass();
+  run.coordination_number = report.fabric.coordination_number;
+  run.overlap = report.fabric.overlap;
+  run.intervals = report.fabric.intervals;
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ensureDirectory(dir.string());
+  writeResultFile((dir / "state.h5").string(), state);
+  writeTextFileAtomically((dir / "report.json").string(),
+                          fabricReportToJson(report).dump(2) + "\n");
+  writeTextFileAtomically((dir / "run.json").string(),
+                          runToJson(run).dump(2) + "\n");  // last: marks it done
+  return run;
+}
+
+}  // namespace
+
+int runStudyCommand(const Args& args) {
+  const Arguments a(args, {"study",
+                           {"--out", "--seeds", "--scale", "--presets", "--arrangements", "--fills",
+                            "--t-end", "--figures"},
+                           {},
+                           0});
+  study::StudyPlan plan;
+  for (const StudyPreset& p : kStudyPresets) plan.presets.emplace_back(p.name);
+  if (auto v = a.value("--presets")) plan.presets = splitList(*v);
+  if (auto v = a.value("--arrangements")) {
+    plan.arrangements.clear();
+    for (const std::string& s : splitList(*v)) {
+      if (s == "layer-wise")
+        plan.arrangements.push_back(Arrangement::LayerWise);
+      else if (s == "discrete")
+        plan.arrangements.push_back(Arrangement::Discrete);
+      else
+        throw InputError::field("--arrangements", s, "must be layer-wise and/or discrete");
+    }
+  }
+  if (auto v = a.value("--fills")) {
+    plan.fills.clear();
+    for (const std::string& s : splitList(*v)) {
+      if (s == "original")
+        plan.fills.push_back(PackingFill::Original);
+      else if (s == "complete")
+        plan.fills.push_back(PackingFill::Complete);
+      else
+        throw InputError::field("--fills", s, "must be original and/or complete");
+    }
+  }
+  if (auto v = a.number("--seeds", 1, false, "must be an integer 1..100")) {
+    if (*v != std::floor(*v))
+      throw InputError::field("--seeds", *a.value("--seeds"), "must be an integer 1..100");
+    plan.seeds = static_cast<int>(*v);
+  }
+  plan.scale = a.number("--scale", 0, true, "must be in (0, 10]").value_or(1.0);
+  plan.t_end = a.number("--t-end", 0, true, "must be a duration > 0 (s)");
+  const bool figures = a.onOff("--figures", true);
+  const std::string out = a.value("--out").value_or("study");
+  const std::vector<study::StudyCase> cases = study::planStudy(plan);
+  ensureDirectory(out);
+  const std::filesystem::path root(out);
+
+  std::fprintf(stderr,
+               "study: %zu runs (%zu presets x %zu arrangements x %zu fills x %d seeds), scale %g, "
+               "into %s\n",
+               cases.size(), plan.presets.size(), plan.arrangements.size(), plan.fills.size(),
+               plan.seeds, plan.scale, out.c_str());
+  std::vector<study::StudyRun> runs;
+  std::vector<std::string> failures;
+  const auto start = std::chrono::steady_clock::now();
+  int done_here = 0;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const study::StudyCase& c = cases[k];
+    const std::filesystem::path dir = root / "runs" / c.runName();
+    study::StudyRun run;
+    run.study_case = c;
+    const bool resumed = runFromJson((dir / "run.json").string(), run);
+    if (!resumed) {
+      ensureDirectory(dir.string());
+      writeTextFileAtomically((dir / "scene.json").string(), dumpScene(c.scene) + "\n");
+      try {
+        run = runCase(c, dir);
+      } catch (const Error& e) {
+        // One impossible case (a box too small for its grains, say) must not end a long
+        // study: it is reported, left out of the summary, and the exit code says so.
+        run.compaction_end = "failed";
+        failures.push_back(c.runName() + ": " + e.what());
+        std::fprintf(stderr, "study: %zu/%zu %s failed: %s\n", k + 1, cases.size(),
+                     c.runName().c_str(), e.what());
+        runs.push_back(run);
+        continue;
+      }
+      ++done_here;
+    }
+    runs.push_back(run);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = done_here > 0 ? elapsed / done_here * double(cases.size() - k - 1) : 0.0;
+    std::fprintf(stderr,
+                 "study: %zu/%zu %s%s: %lld particles, %s, PF %.1f %% by number, %.1f %% by mass "
+                 "(%.0f s)%s\n",
+                 k + 1, cases.size(), c.runName().c_str(), resumed ? " (done before)" : "",
+                 static_cast<long long>(run.particles), run.compaction_end.c_str(),
+                 100 * run.pf_fraction_number, 100 * run.pf_fraction_mass, run.seconds,
+                 done_here > 0 && k + 1 < cases.size()
+                     ? (", about " + formatShort(eta) + " s left").c_str()
+                     : "");
+  }
+
+  std::vector<study::StudyRun> finished;
+  for (const study::StudyRun& r : runs)
+    if (r.compaction_end != "failed") finished.push_back(r);
+  const std::vector<study::CaseSummary> summary = study::summarise(finished);
+  writeTextFileAtomically((root / "study_runs.csv").string(), study::runsCsv(runs));
+  writeTextFileAtomically((root / "study_summary.csv").string(), study::summaryCsv(summary));
+  writeTextFileAtomically((root / "study_contributions.csv").string(),
+                          study::contributionsCsv(summary));
+  std::string md = "# Study results\n\nScale " + formatShort(plan.scale) +
+                   " of the presets' 20 mm box, " + std::to_string(plan.seeds) +
+                   " seed(s) per case; mean ± standard deviation over seeds.\n\n" +
+                   study::summaryMarkdown(summary);
+  if (figures) {
+    md += "\n";
+    for (const std::string& name : writeStudyFigures(summary, out))
+      md += "![" + name + "](" + name + ")\n";
+  }
+  writeTextFileAtomically((root / "study.md").string(), md);
+  std::fputs(study::summaryMarkdown(summary).c_str(), stdout);
+  std::fprintf(
+      stderr,
+      "study: wrote study_runs.csv, study_summary.csv, study_contributions.csv, study.md%s to %s\n",
+      figures ? " and the figures" : "", out.c_str());
+  if (!failures.empty()) {
+    std::fprintf(stderr, "study: %zu of %zu runs failed:\n", failures.size(), cases.size());
+    for (const std::string& f : failures) std::fprintf(stderr, "  %s\n", f.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace soilfabric::cli
