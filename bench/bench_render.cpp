@@ -28,49 +28,11 @@
 #include "io/result_file.hpp"
 #include "io/result_frame.hpp"
 #include "offscreen/offscreen_renderer.hpp"
+#include "stand_in_contacts.hpp"
 
 using namespace soilfabric;
 
 namespace {
-
-// The stand-in contact network described above, through a uniform grid of cells one
-// largest diameter wide.
-void addTouchingContacts(Frame& frame) {
-  const ParticleSet& p = frame.particles;
-  const double cell = 2.0 * *std::max_element(p.radius.begin(), p.radius.end());
-  std::unordered_map<std::int64_t, std::vector<std::int32_t>> grid;
-  auto key = [cell](const Vec3& x, int dx, int dy, int dz) {
-    const auto c = [cell](double v, int d) {
-      return static_cast<std::int64_t>(std::floor(v / cell)) + d;
-    };
-    return (c(x.x(), dx) * 100003 + c(x.y(), dy)) * 100003 + c(x.z(), dz);
-  };
-  for (std::size_t i = 0; i < p.size(); ++i)
-    grid[key(p.position[i], 0, 0, 0)].push_back(static_cast<std::int32_t>(i));
-  std::mt19937_64 random(7);
-  std::exponential_distribution<double> force(1.0);
-  std::vector<int> count(p.size(), 0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          auto it = grid.find(key(p.position[i], dx, dy, dz));
-          if (it == grid.end()) continue;
-          for (std::int32_t j : it->second) {
-            if (j <= static_cast<std::int32_t>(i)) continue;
-            const double gap = (p.position[i] - p.position[static_cast<std::size_t>(j)]).norm() -
-                               p.radius[i] - p.radius[static_cast<std::size_t>(j)];
-            if (gap > 1e-6 * (p.radius[i] + p.radius[static_cast<std::size_t>(j)])) continue;
-            frame.contacts.push_back({static_cast<std::int32_t>(i), j, force(random), 0.0, 0.0});
-            ++count[i];
-            ++count[static_cast<std::size_t>(j)];
-          }
-        }
-  }
-  for (std::size_t i = 0; i < p.size(); ++i)
-    frame.particles.fabric[i] =
-        count[i] >= 4 ? FabricClass::PrimaryFabric : FabricClass::LooseParticle;
-}
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -91,7 +53,7 @@ int main(int argc, char** argv) {
   auto loaded = std::make_shared<Frame>(frameFromResult(readResultFile(argv[1])));
   const double load_s = secondsSince(start);
   if (loaded->contacts.empty()) {
-    addTouchingContacts(*loaded);
+    bench::addTouchingContacts(*loaded);
     std::printf("no contacts in the file: stand-in network of %zu touching pairs\n",
                 loaded->contacts.size());
   }
