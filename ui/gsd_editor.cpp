@@ -1,11 +1,13 @@
 #include "gsd_editor.hpp"
 
 #include <QChartView>
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
 #include <QLogValueAxis>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QScrollArea>
@@ -17,13 +19,55 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "analysis/internal_stability.hpp"
 #include "common/error.hpp"
 #include "gsd/gsd_report.hpp"
 #include "io/result_file.hpp"
+#include "scene/default_scene.hpp"
+#include "scene/scene_reader.hpp"
+#include "scene/study_presets.hpp"
 
 namespace soilfabric::ui {
+
+namespace {
+
+// The grading chart, whose sieve points can be dragged: a press within 10 px of a point
+// picks it up, moving drags it (diameter on the log axis, percent clamped to 0..100), and
+// the editor's table follows.
+class DraggablePointsView : public QChartView {
+ public:
+  DraggablePointsView(QChart* chart, QScatterSeries* points,
+                      std::function<void(int, double, double)> moved, QWidget* parent)
+      : QChartView(chart, parent), points_(points), moved_(std::move(moved)) {}
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override {
+    dragging_ = -1;
+    for (int i = 0; i < points_->count(); ++i) {
+      const QPointF at = chart()->mapToPosition(points_->at(i), points_);
+      if (QLineF(at, event->position()).length() <= 10.0) dragging_ = i;
+    }
+    if (dragging_ < 0) QChartView::mousePressEvent(event);
+  }
+  void mouseMoveEvent(QMouseEvent* event) override {
+    if (dragging_ < 0) return QChartView::mouseMoveEvent(event);
+    const QPointF value = chart()->mapToValue(event->position(), points_);
+    moved_(dragging_, std::max(value.x(), 1e-6), std::clamp(value.y(), 0.0, 100.0));
+  }
+  void mouseReleaseEvent(QMouseEvent* event) override {
+    if (dragging_ < 0) QChartView::mouseReleaseEvent(event);
+    dragging_ = -1;
+  }
+
+ private:
+  QScatterSeries* points_;
+  std::function<void(int, double, double)> moved_;
+  int dragging_ = -1;
+};
+
+}  // namespace
 
 GsdEditor::GsdEditor(QWidget* parent) : QWidget(parent) {
   points_ = new QTableWidget(0, 2, this);
@@ -39,7 +83,23 @@ GsdEditor::GsdEditor(QWidget* parent) : QWidget(parent) {
   interval_count_->setObjectName("gsdIntervals");
   interval_count_->setRange(1, 1000);
   interval_count_->setToolTip(tr("Number of equal-mass size intervals (gsd.intervals)"));
+  presets_ = new QComboBox(this);
+  presets_->setObjectName("gsdPresets");
+  presets_->addItem(tr("Preset..."));
+  presets_->addItem("default");
+  for (const StudyPreset& p : kStudyPresets)
+    presets_->addItem(QString::fromUtf8(p.name.data(), static_cast<int>(p.name.size())));
+  presets_->setToolTip(tr("Load the grading curve of a preset (docs/gsd.md)"));
+  connect(presets_, &QComboBox::activated, this, [this](int index) {
+    if (index <= 0) return;
+    const std::string_view json =
+        index == 1 ? kDefaultSceneJson : kStudyPresets[static_cast<std::size_t>(index - 2)].json;
+    const GsdSection gsd = parseScene(json, "preset").gsd;
+    setGsd(gsd, specimen_);
+    presets_->setCurrentIndex(0);
+  });
   auto* buttons = new QHBoxLayout;
+  buttons->addWidget(presets_);
   buttons->addWidget(add);
   buttons->addWidget(remove);
   buttons->addWidget(new QLabel(tr("intervals"), this));
@@ -84,7 +144,10 @@ GsdEditor::GsdEditor(QWidget* parent) : QWidget(parent) {
     s->attachAxis(x_axis_);
     s->attachAxis(y_axis_);
   }
-  auto* chart_view = new QChartView(chart_, this);
+  auto* chart_view = new DraggablePointsView(
+      chart_, asked_points_,
+      [this](int row, double d_mm, double percent) { movePoint(row, d_mm, percent); }, this);
+  chart_view->setToolTip(tr("Drag a sieve point to change the curve"));
   chart_view->setRenderHint(QPainter::Antialiasing);
   chart_view->setMinimumHeight(220);
 
@@ -138,6 +201,15 @@ void GsdEditor::fillTable(const std::vector<GradingPoint>& points) {
     points_->setItem(row, 1, new QTableWidgetItem(QString::number(p.percent_passing, 'g', 6)));
   }
   filling_ = false;
+}
+
+void GsdEditor::movePoint(int row, double d_mm, double percent) {
+  if (row < 0 || row >= points_->rowCount()) return;
+  filling_ = true;
+  points_->item(row, 0)->setText(QString::number(d_mm, 'g', 4));
+  points_->item(row, 1)->setText(QString::number(percent, 'g', 4));
+  filling_ = false;
+  recompute();
 }
 
 void GsdEditor::tableEdited() {

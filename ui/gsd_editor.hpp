@@ -12,6 +12,7 @@
 
 #include "scene/scene.hpp"
 
+class QComboBox;
 class QLabel;
 class QSpinBox;
 class QTableWidget;
@@ -51,6 +52,9 @@ class GsdEditor : public QWidget {
   QTableWidget* intervalTable() const { return intervals_; }
   QLabel* summaryLabel() const { return summary_; }
   QSpinBox* intervalCount() const { return interval_count_; }
+  QComboBox* presets() const { return presets_; }
+  /// Moves sieve point `row` to (`d_mm`, `percent`), as dragging it on the chart does.
+  void movePoint(int row, double d_mm, double percent);
 
  signals:
   /// The curve changed and is valid.
@@ -68,6 +72,7 @@ class GsdEditor : public QWidget {
   QLabel* summary_ = nullptr;
   QLabel* criteria_ = nullptr;
   QSpinBox* interval_count_ = nullptr;
+  QComboBox* presets_ = nullptr;
   QChart* chart_ = nullptr;
   QLineSeries* asked_ = nullptr;
   QScatterSeries* asked_points_ = nullptr;

@@ -88,6 +88,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   buildActions();
   buildViewBar();
+  viewOptionsChanged();  // the view starts with what the view bar shows
 
   worker_ = new PipelineWorker(&mailbox_);
   worker_->moveToThread(&thread_);

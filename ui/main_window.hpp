@@ -70,6 +70,7 @@ class MainWindow : public QMainWindow {
   QLabel* summaryLabel() const;
   ResultPointer specimen() const { return specimen_; }
   ResultPointer state() const { return state_; }
+  ReportPointer report() const { return report_; }
 
  signals:
   /// A job ended (`ok` false: it failed, with the reason).

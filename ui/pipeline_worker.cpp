@@ -108,7 +108,7 @@ ResultPointer PipelineWorker::compact(const Scene& scene, const ResultPointer& s
   control.cancel = &stop_;
   control.progress = [this](const oedometer::CompactionProgress& p) {
     waitWhilePaused();
-    emit compactionSample(p.time, p.piston_stress, p.kinetic_energy);
+    emit compactionSample(p.time, p.piston_stress, p.kinetic_energy, p.vertical_strain);
     emit progress("compaction", p.fraction,
                   tr("t %1 ms, stage %2/%3, piston %4 kPa of %5 kPa, kinetic energy %6 J")
                       .arg(p.time * 1e3, 0, 'g', 3)

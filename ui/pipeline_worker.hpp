@@ -46,8 +46,9 @@ class PipelineWorker : public QObject {
   /// `stage` is "packing", "compaction" or "analysis"; fraction 0..1 of that stage.
   void progress(QString stage, double fraction, QString text);
   /// During compaction, with each progress report: time (s), piston stress (Pa),
-  /// kinetic energy (J).
-  void compactionSample(double time, double piston_stress, double kinetic_energy);
+  /// kinetic energy (J), vertical strain (-).
+  void compactionSample(double time, double piston_stress, double kinetic_energy,
+                        double vertical_strain);
   void packed(soilfabric::ui::ResultPointer specimen, QString summary);
   void compacted(soilfabric::ui::ResultPointer state, QString summary);
   void analysed(soilfabric::ui::ResultPointer state, soilfabric::ui::ReportPointer report);

@@ -66,6 +66,22 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   kinetic_->attachAxis(time_axis_);
   kinetic_->attachAxis(kinetic_axis_);
 
+  strain_chart_ = new QChart;
+  strain_chart_->legend()->hide();
+  stress_strain_ = new QLineSeries;
+  stress_strain_->setName(tr("piston stress"));
+  strain_axis_ = new QValueAxis;
+  strain_axis_->setTitleText(tr("vertical strain [%]"));
+  strain_axis_->setLabelFormat("%.3g");
+  strain_stress_axis_ = new QValueAxis;
+  strain_stress_axis_->setTitleText(tr("piston stress [kPa]"));
+  strain_stress_axis_->setLabelFormat("%.3g");
+  strain_chart_->addAxis(strain_axis_, Qt::AlignBottom);
+  strain_chart_->addAxis(strain_stress_axis_, Qt::AlignLeft);
+  strain_chart_->addSeries(stress_strain_);
+  stress_strain_->attachAxis(strain_axis_);
+  stress_strain_->attachAxis(strain_stress_axis_);
+
   tabs_ = new QTabWidget(this);
   for (auto [chart, name] :
        {std::pair{number_chart_, tr("By number")}, std::pair{mass_chart_, tr("By mass")},
@@ -158,17 +174,23 @@ void ResultsPanel::showReport(const analysis::FabricReport* report) {
 void ResultsPanel::startCompaction() {
   stress_->clear();
   kinetic_->clear();
-  max_time_ = max_stress_ = max_kinetic_ = 0;
+  stress_strain_->clear();
+  max_time_ = max_stress_ = max_kinetic_ = max_strain_ = 0;
   min_kinetic_ = 1e300;
   tabs_->setCurrentIndex(2);
 }
 
-void ResultsPanel::addCompactionSample(double time, double piston_stress, double kinetic_energy) {
+void ResultsPanel::addCompactionSample(double time, double piston_stress, double kinetic_energy,
+                                       double vertical_strain) {
   stress_->append(time * 1e3, piston_stress * 1e-3);
+  stress_strain_->append(100 * vertical_strain, piston_stress * 1e-3);
+  max_strain_ = std::max(max_strain_, 100 * vertical_strain);
+  strain_axis_->setRange(0, std::max(max_strain_ * 1.05, 1e-6));
   max_time_ = std::max(max_time_, time * 1e3);
   max_stress_ = std::max(max_stress_, piston_stress * 1e-3);
   time_axis_->setRange(0, std::max(max_time_, 1e-6));
   stress_axis_->setRange(0, std::max(max_stress_ * 1.05, 1e-6));
+  strain_stress_axis_->setRange(0, std::max(max_stress_ * 1.05, 1e-6));
   if (kinetic_energy > 0) {  // a log axis cannot show zero
     kinetic_->append(time * 1e3, kinetic_energy);
     min_kinetic_ = std::min(min_kinetic_, kinetic_energy);

@@ -31,8 +31,10 @@ class ResultsPanel : public QWidget {
   void showReport(const analysis::FabricReport* report);
   /// Clears the compaction plots for a new run.
   void startCompaction();
-  /// Adds one point to the compaction plots: time (s), piston stress (Pa), kinetic energy (J).
-  void addCompactionSample(double time, double piston_stress, double kinetic_energy);
+  /// Adds one point to the compaction plots: time (s), piston stress (Pa), kinetic energy
+  /// (J), vertical strain (-).
+  void addCompactionSample(double time, double piston_stress, double kinetic_energy,
+                           double vertical_strain);
 
   QLabel* summaryLabel() const { return summary_; }
   /// Bars per interval, coarsest first (for tests).
@@ -52,7 +54,11 @@ class ResultsPanel : public QWidget {
   QTabWidget* tabs_ = nullptr;
   QLabel* summary_ = nullptr;
   QBarSet *pf_number_ = nullptr, *lp_number_ = nullptr, *pf_mass_ = nullptr, *lp_mass_ = nullptr;
-  QChart *number_chart_ = nullptr, *mass_chart_ = nullptr, *compaction_chart_ = nullptr;
+  QChart *number_chart_ = nullptr, *mass_chart_ = nullptr, *compaction_chart_ = nullptr,
+         *strain_chart_ = nullptr;
+  QLineSeries* stress_strain_ = nullptr;
+  QValueAxis *strain_axis_ = nullptr, *strain_stress_axis_ = nullptr;
+  double max_strain_ = 0;
   QValueAxis *number_axis_ = nullptr, *mass_axis_ = nullptr;
   QLineSeries *stress_ = nullptr, *kinetic_ = nullptr;
   QValueAxis *time_axis_ = nullptr, *stress_axis_ = nullptr;

@@ -1,5 +1,6 @@
 #include "scene_panel.hpp"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -87,6 +88,17 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   addNumber(contact, "contact.eta", tr("rolling cap η"), "-", 1.0,
             tr("Rolling moment capped at η μ |Fn| R"), [](Scene& s) { return &s.contact.eta; });
 
+  addOptional(contact, "contact.restitution", tr("restitution e"), "-", 1.0,
+              tr("Replaces Gn pair by pair when set, 0 < e <= 1"), tr("off: use Gn"),
+              [](Scene& s) { return &s.contact.restitution; });
+  tension_ = new QCheckBox(tr("damped normal force may pull"), this);
+  tension_->setToolTip(tr("contact.tension: off clamps the normal force at zero"));
+  contact->addRow(tr("tension"), tension_);
+  connect(tension_, &QCheckBox::toggled, this, &ScenePanel::edited);
+  addNumber(contact, "gravity", tr("gravity g_z"), "m/s²", 1.0,
+            tr("Vertical gravitational acceleration; 0 in the oedometer of the method"),
+            [](Scene& s) { return &s.gravity[2]; });
+
   QFormLayout* time = group(tr("Time and stop"));
   addNumber(time, "time.dt_safety", tr("time step fraction"), "-", 1.0,
             tr("Automatic step as a fraction of sqrt(m_min / k_max), 0 < f <= 1"),
@@ -97,6 +109,15 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   addNumber(time, "stop.kinetic_energy", tr("kinetic energy limit"), "J", 1.0,
             tr("Settled below this kinetic energy, > 0"),
             [](Scene& s) { return &s.stop.kinetic_energy; });
+  addOptional(time, "time.dt", tr("time step"), "s", 1.0,
+              tr("A fixed step; refused above the stable limit"), tr("auto"),
+              [](Scene& s) { return &s.time.dt; });
+  addNumber(time, "time.output_every", tr("output interval"), "ms", 1e-3,
+            tr("Time between stored samples of the time series, > 0"),
+            [](Scene& s) { return &s.time.output_every; });
+  addOptional(time, "stop.unbalanced_force", tr("unbalanced force limit"), "-", 1.0,
+              tr("Also settled when the unbalanced force ratio is below this"), tr("off"),
+              [](Scene& s) { return &s.stop.unbalanced_force; });
 
   QFormLayout* oedometer = group(tr("Oedometer"));
   mode_ = new QComboBox(this);
@@ -112,6 +133,9 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   addNumber(oedometer, "oedometer.tolerance", tr("stress tolerance"), "-", 1.0,
             tr("Held when within this fraction of the target"),
             [oedo](Scene& s) { return &oedo(s).tolerance; });
+  addOptional(oedometer, "oedometer.velocity", tr("piston speed"), "m/s", 1.0,
+              tr("Set speed of the piston in velocity mode, > 0 compresses"), tr("servo"),
+              [oedo](Scene& s) { return &oedo(s).velocity; });
   addNumber(oedometer, "oedometer.max_velocity", tr("piston speed limit"), "m/s", 1.0,
             tr("Largest piston speed of the servo, > 0"),
             [oedo](Scene& s) { return &oedo(s).max_velocity; });
@@ -147,8 +171,27 @@ QLineEdit* ScenePanel::addNumber(QFormLayout* form, const QString& key, const QS
   return edit;
 }
 
+QLineEdit* ScenePanel::addOptional(QFormLayout* form, const QString& key, const QString& label,
+                                   const QString& unit, double scale, const QString& tip,
+                                   const QString& blank,
+                                   std::function<std::optional<double>*(Scene&)> target) {
+  auto* edit = new QLineEdit(this);
+  edit->setObjectName(key);
+  edit->setPlaceholderText(blank);
+  edit->setToolTip(QString("%1; blank: %2 (%3)").arg(tip, blank, key));
+  auto* row = new QHBoxLayout;
+  row->addWidget(edit);
+  row->addWidget(new QLabel(unit, this));
+  form->addRow(label, row);
+  optionals_.push_back({key, edit, scale, std::move(target)});
+  connect(edit, &QLineEdit::editingFinished, this, &ScenePanel::edited);
+  return edit;
+}
+
 QLineEdit* ScenePanel::field(const QString& key) const {
   for (const NumberField& f : numbers_)
+    if (f.key == key) return f.edit;
+  for (const OptionalField& f : optionals_)
     if (f.key == key) return f.edit;
   return nullptr;
 }
@@ -171,6 +214,12 @@ void ScenePanel::setScene(const Scene& scene) {
   seed_->setValue(static_cast<int>(scene.specimen.seed));
   min_contacts_->setValue(scene.fabric.min_contacts);
   for (const NumberField& f : numbers_) f.edit->setText(shown(*f.target(base_) / f.scale));
+  for (const OptionalField& f : optionals_) {
+    const std::optional<double>& v = *f.target(base_);
+    f.edit->setText(v ? shown(*v / f.scale) : QString());
+  }
+  const QSignalBlocker block(tension_);
+  tension_->setChecked(scene.contact.tension);
 }
 
 Scene ScenePanel::scene() const {
@@ -188,6 +237,14 @@ Scene ScenePanel::scene() const {
   s.fabric.min_contacts = min_contacts_->value();
   s.oedometer->mode = mode_->currentIndex() == 0 ? PistonMode::Stress : PistonMode::Velocity;
   for (const NumberField& f : numbers_) *f.target(s) = parseNumber(f.edit, f.key) * f.scale;
+  for (const OptionalField& f : optionals_) {
+    std::optional<double>& v = *f.target(s);
+    if (f.edit->text().trimmed().isEmpty())
+      v.reset();
+    else
+      v = parseNumber(f.edit, f.key) * f.scale;
+  }
+  s.contact.tension = tension_->isChecked();
   // The scene reader checks every range and names the key, as for a scene file.
   return parseScene(dumpScene(s), "the scene panel");
 }

@@ -8,10 +8,12 @@
 #include <QWidget>
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "scene/scene.hpp"
 
+class QCheckBox;
 class QComboBox;
 class QLineEdit;
 class QFormLayout;
@@ -48,6 +50,19 @@ class ScenePanel : public QWidget {
   QLineEdit* addNumber(QFormLayout* form, const QString& key, const QString& label,
                        const QString& unit, double scale, const QString& tip,
                        std::function<double*(Scene&)> target);
+  /// A number that may be left blank (`blank` says what blank means, e.g. "auto").
+  QLineEdit* addOptional(QFormLayout* form, const QString& key, const QString& label,
+                         const QString& unit, double scale, const QString& tip,
+                         const QString& blank,
+                         std::function<std::optional<double>*(Scene&)> target);
+  struct OptionalField {
+    QString key;
+    QLineEdit* edit;
+    double scale;
+    std::function<std::optional<double>*(Scene&)> target;
+  };
+  std::vector<OptionalField> optionals_;
+  QCheckBox* tension_ = nullptr;
 
   Scene base_;
   std::vector<NumberField> numbers_;

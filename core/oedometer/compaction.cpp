@@ -211,7 +211,8 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
         control.progress({static_cast<double>(sim.stepCount()) /
                               static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
                           sim.time(), stage, static_cast<int>(levels.size()), piston, target,
-                          kinetic});
+                          kinetic,
+                          (cell.initialHeight() - cell.height(sim)) / cell.initialHeight()});
       }
       if (control.live) control.live(sim);
     }

@@ -35,13 +35,14 @@ const char* compactionEndName(CompactionEnd end);  ///< "settled", "time-limit",
 
 /// What the caller sees while it runs.
 struct CompactionProgress {
-  double fraction = 0.0;        ///< Of the time limit (-): an upper bound on the work left.
-  double time = 0.0;            ///< s
-  int stage = 0;                ///< Current stage, from 0.
-  int stages = 1;               ///< Number of stages.
-  double piston_stress = 0.0;   ///< Pa
-  double target_stress = 0.0;   ///< Pa
-  double kinetic_energy = 0.0;  ///< J
+  double fraction = 0.0;         ///< Of the time limit (-): an upper bound on the work left.
+  double time = 0.0;             ///< s
+  int stage = 0;                 ///< Current stage, from 0.
+  int stages = 1;                ///< Number of stages.
+  double piston_stress = 0.0;    ///< Pa
+  double target_stress = 0.0;    ///< Pa
+  double kinetic_energy = 0.0;   ///< J
+  double vertical_strain = 0.0;  ///< (H0 - H) / H0, > 0 compressed (-).
 };
 
 struct CompactionControl {

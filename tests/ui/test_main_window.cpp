@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <cmath>
 
 #include "common/error.hpp"
 #include "fabric_scene.hpp"
@@ -46,6 +47,13 @@ std::pair<bool, QString> waitForJob(MainWindow& w, QSignalSpy& spy, int timeout_
   if (spy.isEmpty() && !spy.wait(timeout_ms)) return {false, "timeout"};
   const QList<QVariant> args = spy.takeFirst();
   return {args.at(0).toBool(), args.at(1).toString()};
+}
+
+// SOILFABRIC_SCREENSHOT_DIR=dir keeps pictures of the window's main states (docs/,
+// packaging/make-screenshots.sh).
+void keepScreenshot(QWidget& window, const char* name) {
+  const QByteArray dir = qgetenv("SOILFABRIC_SCREENSHOT_DIR");
+  if (!dir.isEmpty()) QVERIFY(window.grab().save(QString::fromUtf8(dir) + "/" + name));
 }
 
 // Distinct colours in a picture: a blank or failed view has one or two.
@@ -96,16 +104,39 @@ class TestMainWindow : public QObject {
     points->item(0, 0)->setText("0.3");  // the finest diameter, 0.6 -> 0.3 mm: wider grading
     const double after = shownCu(w);
     QVERIFY2(after > before, qPrintable(w.summaryLabel()->text()));
+    // Dragging a point on the chart edits the table the same way.
+    w.gsdEditor()->movePoint(0, 0.6, 0.0);
+    QCOMPARE(points->item(0, 0)->text(), QString("0.6"));
+    QVERIFY(std::abs(shownCu(w) - before) < 1e-9);
+    // A preset replaces the curve.
+    w.gsdEditor()->presets()->activated(w.gsdEditor()->presets()->findText("wg-cu3.5"));
+    QVERIFY(w.summaryLabel()->text().contains("WG"));
+    w.gsdEditor()->presets()->activated(w.gsdEditor()->presets()->findText("default"));
+    QVERIFY(std::abs(shownCu(w) - before) < 1e-9);
     // A curve that is not monotonic is shown as invalid and never used.
     points->item(1, 1)->setText("90");  // 30 % at 1 mm -> 90 %, above the 80 % at 2 mm
     QVERIFY(!w.gsdEditor()->gsd().has_value());
     QVERIFY2(w.summaryLabel()->text().startsWith("Invalid"), qPrintable(w.summaryLabel()->text()));
     QVERIFY_THROWS_EXCEPTION(InputError, w.editedScene());
     QVERIFY(!w.startJob(ui::PipelineJob::Pack));
+    keepScreenshot(w, "gui_invalid_grading.png");
   }
 
   void badParameterIsRefusedWithItsName() {
     MainWindow w;
+    ui::ScenePanel* panel = w.scenePanel();
+    panel->field("stop.unbalanced_force")->setText("0.02");
+    QCOMPARE(w.editedScene().stop.unbalanced_force.value_or(-1), 0.02);
+    panel->field("stop.unbalanced_force")->clear();  // blank: off
+    QVERIFY(!w.editedScene().stop.unbalanced_force.has_value());
+    panel->field("contact.restitution")->setText("1.5");
+    try {
+      w.editedScene();
+      QFAIL("accepted restitution 1.5");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("contact.restitution"), e.what());
+    }
+    panel->field("contact.restitution")->clear();
     w.scenePanel()->field("specimen.porosity")->setText("1.5");
     try {
       w.editedScene();
@@ -134,6 +165,15 @@ class TestMainWindow : public QObject {
       bars += w.results()->pfNumberBars()->at(i) + w.results()->lpNumberBars()->at(i);
     QCOMPARE(bars, static_cast<double>(w.state()->particles.size()));
     QVERIFY(w.results()->summaryLabel()->text().contains("Primary fabric"));
+    // The histogram is the report's: bar by bar, by number and by mass.
+    QVERIFY(w.report() != nullptr);
+    const auto& intervals = w.report()->fabric.intervals;
+    for (int i = 0; i < 4; ++i) {
+      const auto& r = intervals[static_cast<std::size_t>(i)];
+      QCOMPARE(w.results()->pfNumberBars()->at(i), static_cast<double>(r.pf_count));
+      QCOMPARE(w.results()->lpNumberBars()->at(i), static_cast<double>(r.count - r.pf_count));
+      QCOMPARE(w.results()->pfMassBars()->at(i), r.pf_mass * 1e3);
+    }
     QVERIFY(w.results()->compactionSamples() > 0);
     QCOMPARE(w.progressBar()->value(), w.progressBar()->maximum());
     QTest::qWait(100);  // let the view draw the final frame
@@ -141,9 +181,7 @@ class TestMainWindow : public QObject {
     QVERIFY(!w.view()->frame()->contacts.empty());
     QVERIFY(w.view()->framesDrawn() > 0);
     QVERIFY(distinctColours(w.view()->grabFramebuffer()) > 20);
-    // SOILFABRIC_SCREENSHOT_DIR=dir keeps a picture of the window (for docs and review).
-    if (const QByteArray dir = qgetenv("SOILFABRIC_SCREENSHOT_DIR"); !dir.isEmpty())
-      QVERIFY(w.grab().save(QString::fromUtf8(dir) + "/main_window.png"));
+    keepScreenshot(w, "gui_after_run.png");
     // Clicking on a particle names it in the status bar.
     {
       QSignalSpy picked(w.view(), &ui::VtkView::particlePicked);
@@ -184,7 +222,8 @@ class TestMainWindow : public QObject {
     QSignalSpy finished(&w, &MainWindow::jobFinished);
     QVERIFY(w.startJob(ui::PipelineJob::RunAll));
     QTRY_VERIFY_WITH_TIMEOUT(w.stageLabel()->text() == "compaction", 60000);
-    QTest::qWait(300);
+    QTest::qWait(1500);
+    keepScreenshot(w, "gui_compaction_live.png");
     w.pause(true);
     QTest::qWait(200);  // let the worker reach its next check
     const int held = w.progressBar()->value();
