@@ -95,6 +95,12 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   tension_->setToolTip(tr("contact.tension: off clamps the normal force at zero"));
   contact->addRow(tr("tension"), tension_);
   connect(tension_, &QCheckBox::toggled, this, &ScenePanel::edited);
+  addOptional(contact, "contact.wall.kn", tr("wall stiffness Kn"), "N/m", 1.0,
+              tr("Normal stiffness of particle-wall contacts"), tr("as particles"),
+              [](Scene& s) { return &s.contact.wall.kn; });
+  addOptional(contact, "contact.wall.mu", tr("wall friction μ"), "-", 1.0,
+              tr("Friction of particle-wall contacts"), tr("as particles"),
+              [](Scene& s) { return &s.contact.wall.mu; });
   addNumber(contact, "gravity", tr("gravity g_z"), "m/s²", 1.0,
             tr("Vertical gravitational acceleration; 0 in the oedometer of the method"),
             [](Scene& s) { return &s.gravity[2]; });
@@ -130,6 +136,19 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   };
   addNumber(oedometer, "oedometer.stress", tr("vertical stress"), "kPa", 1e3,
             tr("Target vertical stress, > 0"), [oedo](Scene& s) { return &oedo(s).stress; });
+  stages_ = new QLineEdit(this);
+  stages_->setObjectName("oedometer.stages");
+  stages_->setPlaceholderText(tr("one stage at the stress above"));
+  stages_->setToolTip(
+      tr("Staged loading: stresses applied in turn, comma-separated, kPa "
+         "(oedometer.stages); blank: the single stress above"));
+  {
+    auto* row = new QHBoxLayout;
+    row->addWidget(stages_);
+    row->addWidget(new QLabel("kPa", this));
+    oedometer->addRow(tr("stages"), row);
+  }
+  connect(stages_, &QLineEdit::editingFinished, this, &ScenePanel::edited);
   addNumber(oedometer, "oedometer.tolerance", tr("stress tolerance"), "-", 1.0,
             tr("Held when within this fraction of the target"),
             [oedo](Scene& s) { return &oedo(s).tolerance; });
@@ -220,6 +239,9 @@ void ScenePanel::setScene(const Scene& scene) {
   }
   const QSignalBlocker block(tension_);
   tension_->setChecked(scene.contact.tension);
+  QStringList stages;
+  for (double p : base_.oedometer->stages) stages << shown(p * 1e-3);
+  stages_->setText(stages.join(", "));
 }
 
 Scene ScenePanel::scene() const {
@@ -245,6 +267,15 @@ Scene ScenePanel::scene() const {
       v = parseNumber(f.edit, f.key) * f.scale;
   }
   s.contact.tension = tension_->isChecked();
+  s.oedometer->stages.clear();
+  for (const QString& part : stages_->text().split(',', Qt::SkipEmptyParts)) {
+    bool ok = false;
+    const double kpa = part.trimmed().toDouble(&ok);
+    if (!ok)
+      throw InputError::field("oedometer.stages", stages_->text().toStdString(),
+                              "must be stresses in kPa separated by commas");
+    s.oedometer->stages.push_back(kpa * 1e3);
+  }
   // The scene reader checks every range and names the key, as for a scene file.
   return parseScene(dumpScene(s), "the scene panel");
 }

@@ -63,6 +63,7 @@ class ScenePanel : public QWidget {
   };
   std::vector<OptionalField> optionals_;
   QCheckBox* tension_ = nullptr;
+  QLineEdit* stages_ = nullptr;  // comma-separated kPa
 
   Scene base_;
   std::vector<NumberField> numbers_;

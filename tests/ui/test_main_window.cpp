@@ -137,6 +137,12 @@ class TestMainWindow : public QObject {
       QVERIFY2(QString(e.what()).contains("contact.restitution"), e.what());
     }
     panel->field("contact.restitution")->clear();
+    auto* stages = w.scenePanel()->findChild<QLineEdit*>("oedometer.stages");
+    stages->setText("50, 100, 200");
+    QCOMPARE(w.editedScene().oedometer->stressLevels(), (std::vector<double>{5e4, 1e5, 2e5}));
+    stages->setText("50, lots");
+    QVERIFY_THROWS_EXCEPTION(InputError, w.editedScene());
+    stages->clear();
     w.scenePanel()->field("specimen.porosity")->setText("1.5");
     try {
       w.editedScene();
