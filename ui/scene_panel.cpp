@@ -136,19 +136,10 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   };
   addNumber(oedometer, "oedometer.stress", tr("vertical stress"), "kPa", 1e3,
             tr("Target vertical stress, > 0"), [oedo](Scene& s) { return &oedo(s).stress; });
-  stages_ = new QLineEdit(this);
-  stages_->setObjectName("oedometer.stages");
+  stages_ = addField(oedometer, "oedometer.stages", tr("stages"), "kPa",
+                     tr("Staged loading: stresses applied in turn, comma-separated, kPa "
+                        "(oedometer.stages); blank: the single stress above"));
   stages_->setPlaceholderText(tr("one stage at the stress above"));
-  stages_->setToolTip(
-      tr("Staged loading: stresses applied in turn, comma-separated, kPa "
-         "(oedometer.stages); blank: the single stress above"));
-  {
-    auto* row = new QHBoxLayout;
-    row->addWidget(stages_);
-    row->addWidget(new QLabel("kPa", this));
-    oedometer->addRow(tr("stages"), row);
-  }
-  connect(stages_, &QLineEdit::editingFinished, this, &ScenePanel::edited);
   addNumber(oedometer, "oedometer.tolerance", tr("stress tolerance"), "-", 1.0,
             tr("Held when within this fraction of the target"),
             [oedo](Scene& s) { return &oedo(s).tolerance; });
@@ -175,18 +166,24 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
     connect(s, &QSpinBox::valueChanged, this, &ScenePanel::edited);
 }
 
-QLineEdit* ScenePanel::addNumber(QFormLayout* form, const QString& key, const QString& label,
-                                 const QString& unit, double scale, const QString& tip,
-                                 std::function<double*(Scene&)> target) {
+QLineEdit* ScenePanel::addField(QFormLayout* form, const QString& key, const QString& label,
+                                const QString& unit, const QString& tip) {
   auto* edit = new QLineEdit(this);
   edit->setObjectName(key);
-  edit->setToolTip(QString("%1 (%2)").arg(tip, key));
+  edit->setToolTip(tip);
   auto* row = new QHBoxLayout;
   row->addWidget(edit);
   row->addWidget(new QLabel(unit, this));
   form->addRow(label, row);
-  numbers_.push_back({key, edit, scale, std::move(target)});
   connect(edit, &QLineEdit::editingFinished, this, &ScenePanel::edited);
+  return edit;
+}
+
+QLineEdit* ScenePanel::addNumber(QFormLayout* form, const QString& key, const QString& label,
+                                 const QString& unit, double scale, const QString& tip,
+                                 std::function<double*(Scene&)> target) {
+  QLineEdit* edit = addField(form, key, label, unit, QString("%1 (%2)").arg(tip, key));
+  numbers_.push_back({key, edit, scale, std::move(target)});
   return edit;
 }
 
@@ -194,16 +191,10 @@ QLineEdit* ScenePanel::addOptional(QFormLayout* form, const QString& key, const 
                                    const QString& unit, double scale, const QString& tip,
                                    const QString& blank,
                                    std::function<std::optional<double>*(Scene&)> target) {
-  auto* edit = new QLineEdit(this);
-  edit->setObjectName(key);
+  QLineEdit* edit =
+      addField(form, key, label, unit, QString("%1; blank: %2 (%3)").arg(tip, blank, key));
   edit->setPlaceholderText(blank);
-  edit->setToolTip(QString("%1; blank: %2 (%3)").arg(tip, blank, key));
-  auto* row = new QHBoxLayout;
-  row->addWidget(edit);
-  row->addWidget(new QLabel(unit, this));
-  form->addRow(label, row);
   optionals_.push_back({key, edit, scale, std::move(target)});
-  connect(edit, &QLineEdit::editingFinished, this, &ScenePanel::edited);
   return edit;
 }
 

@@ -47,6 +47,9 @@ class ScenePanel : public QWidget {
     double scale;  // file value = shown value * scale
     std::function<double*(Scene&)> target;
   };
+  /// A labelled line edit with its unit, named `key` (the scene key).
+  QLineEdit* addField(QFormLayout* form, const QString& key, const QString& label,
+                      const QString& unit, const QString& tip);
   QLineEdit* addNumber(QFormLayout* form, const QString& key, const QString& label,
                        const QString& unit, double scale, const QString& tip,
                        std::function<double*(Scene&)> target);
