@@ -44,18 +44,25 @@ void measureLiveView(ui::MainWindow& window, const std::string& path) {
   QElapsedTimer clock;
   clock.start();
   int shown = 0;
+  std::vector<double> paint, total;
   while (clock.elapsed() < 3000) {
+    QElapsedTimer frame_clock;
+    frame_clock.start();
     auto next = std::make_shared<Frame>(*base);
     for (Vec3& x : next->particles.position) x.z() -= 1e-7 * ++shown;
     view->showFrame(next, view->options());
     view->repaint();  // draw now, as fast as the renderer can
     QCoreApplication::processEvents();
+    paint.push_back(view->lastPaintMs());
+    total.push_back(static_cast<double>(frame_clock.nsecsElapsed()) * 1e-6);
   }
   // A drawn picture has many colours; a failed one has one or two.
   const QImage picture = view->grabFramebuffer();
   QSet<QRgb> colours;
   for (int y = 0; y < picture.height(); y += 4)
     for (int x = 0; x < picture.width(); x += 4) colours.insert(picture.pixel(x, y));
+  std::printf("  per frame: paintGL (VTK render + blit) median %.0f ms of %.0f ms in all\n",
+              percentile(paint, 0.5), percentile(total, 0.5));
   std::printf("  (last picture: %lld distinct colours, %zu chains drawn)\n",
               static_cast<long long>(colours.size()), view->scene().shown().chains);
   const double seconds = clock.elapsed() / 1000.0;

@@ -7,6 +7,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkOpenGLState.h>
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
@@ -136,6 +137,8 @@ void VtkView::resizeGL(int w, int h) {
 }
 
 void VtkView::paintGL() {
+  QElapsedTimer clock;
+  clock.start();
   vtk_->painting = true;
   vtkOpenGLState* state = vtk_->window->GetState();
   state->Reset();
@@ -155,6 +158,7 @@ void VtkView::paintGL() {
   state->Pop();
   vtk_->painting = false;
   ++frames_drawn_;
+  last_paint_ms_ = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
 }
 
 void VtkView::forwardMouse(QMouseEvent* event, bool press, bool release) {

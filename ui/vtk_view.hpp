@@ -51,6 +51,8 @@ class VtkView : public QOpenGLWidget {
 
   /// Frames drawn since construction.
   int framesDrawn() const { return frames_drawn_; }
+  /// Wall-clock time of the last paintGL: VTK's render and the copy into the widget (ms).
+  double lastPaintMs() const { return last_paint_ms_; }
 
  signals:
   /// A click (press and release without moving) on particle `id`.
@@ -73,6 +75,7 @@ class VtkView : public QOpenGLWidget {
   std::shared_ptr<const Frame> frame_;
   render::RenderOptions options_;
   int frames_drawn_ = 0;
+  double last_paint_ms_ = 0.0;
   QPoint press_position_;
   QMetaObject::Connection context_destroyed_;
 };
