@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
   ui::VtkView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName("SoilFabricBench");
+  QSettings().clear();  // the default layout, not one a previous run left
   ui::MainWindow window;
   window.resize(1400, 900);
   window.show();

@@ -351,11 +351,13 @@ void GsdEditor::showRealised(const ResultFile* specimen) {
   }
   std::sort(size_mass.begin(), size_mass.end());
   double passing = 0;
+  QList<QPointF> curve;
   for (std::size_t i = 0; i < size_mass.size(); ++i) {
     passing += size_mass[i].second;
     if (i + 1 == size_mass.size() || size_mass[i + 1].first != size_mass[i].first)
-      realised_->append(size_mass[i].first, 100.0 * passing / total);
+      curve.append(QPointF(size_mass[i].first, 100.0 * passing / total));
   }
+  realised_->replace(curve);  // at once: point by point redraws the chart every time
 }
 
 void GsdEditor::showOverlapZone(double d_from_mm, double d_to_mm) {

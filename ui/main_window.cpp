@@ -136,6 +136,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   thread_.start();
 
+  connect(view_, &QOpenGLWidget::frameSwapped, this, [this] {
+    if (!frame_pending_) return;
+    frame_cost_ms_ = static_cast<double>(frame_clock_.elapsed());
+    frame_pending_ = false;
+  });
   frame_timer_ = new QTimer(this);
   connect(frame_timer_, &QTimer::timeout, this, &MainWindow::takeFrame);
   frame_timer_->start(kFramePollMs);
@@ -421,8 +426,18 @@ void MainWindow::setRunning(bool running) {
 }
 
 void MainWindow::takeFrame() {
-  if (std::shared_ptr<const Frame> frame = mailbox_.take())
-    view_->showFrame(frame, view_->options());
+  // Live frames may take at most half of the GUI thread: after a frame that cost C ms from
+  // showing to composed on screen, the next waits at least C ms more. The view then never
+  // holds the event loop for long, whatever the specimen size or renderer speed.
+  if (frame_pending_ && frame_clock_.elapsed() < 1000) return;
+  if (!frame_pending_ && frame_clock_.isValid() && frame_clock_.elapsed() < 2 * frame_cost_ms_)
+    return;
+  std::shared_ptr<const Frame> frame = mailbox_.take();
+  if (!frame) return;
+  if (frame->stage == "compaction") replay_->record(frame);  // what was seen, for replay
+  frame_clock_.restart();
+  frame_pending_ = true;
+  view_->showFrame(frame, view_->options());
 }
 
 void MainWindow::onProgress(const QString& stage, double fraction, const QString& text) {

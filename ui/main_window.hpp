@@ -108,6 +108,9 @@ class MainWindow : public QMainWindow {
           *pause_ = nullptr, *stop_ = nullptr;
   QMenu* recent_ = nullptr;
   QTimer* frame_timer_ = nullptr;
+  QElapsedTimer frame_clock_;   // since the last live frame was shown
+  double frame_cost_ms_ = 0.0;  // showing to composed, of the last live frame
+  bool frame_pending_ = false;  // shown, not yet on screen
 
   FrameMailbox mailbox_;
   QThread thread_;

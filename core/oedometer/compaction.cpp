@@ -21,6 +21,9 @@ constexpr std::int64_t kCheckEvery = 200;
 // A stage ends only when its conditions hold at this many checks in a row, so a passing
 // instant of calm in a still-moving specimen does not end it.
 constexpr int kSettledChecks = 5;
+// The cancel flag is polled this often (steps): a stop from the GUI takes effect within a
+// few tens of milliseconds even for large specimens.
+constexpr std::int64_t kCancelEvery = 50;
 constexpr auto kProgressInterval = std::chrono::milliseconds(50);
 
 // The cell's geometry and the measures taken from it.
@@ -158,9 +161,11 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
   std::int64_t next_output = length.output_every;
   bool ended = false;
   int settled_checks = 0;
+  std::int64_t next_check = kCheckEvery;
   while (!ended && sim.stepCount() < length.steps) {
     const std::int64_t chunk =
-        std::min({kCheckEvery, length.steps - sim.stepCount(), next_output - sim.stepCount()});
+        std::min({kCancelEvery, length.steps - sim.stepCount(), next_output - sim.stepCount(),
+                  next_check - sim.stepCount()});
     const dem::StepStatus status = sim.step(chunk);
     if (!status.ok) throw Error("compaction stopped: " + status.message);
     if (sim.stepCount() == next_output) {
@@ -168,6 +173,16 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
       if (control.output) control.output(sim);
       next_output += length.output_every;
     }
+    if (control.cancel != nullptr && control.cancel->load()) {
+      result.end = CompactionEnd::Cancelled;
+      result.end_reason = "cancelled at t = " + formatShort(sim.time()) + " s";
+      ended = true;
+      break;
+    }
+    // Settling checks (and the piston of velocity mode) every kCheckEvery steps.
+    const bool at_check = sim.stepCount() >= next_check || sim.stepCount() == length.steps;
+    if (!at_check) continue;
+    next_check = sim.stepCount() + kCheckEvery;
     const double target = levels[static_cast<std::size_t>(stage)];
     const double piston = cell.stress(sim, kPistonWall);
     const double kinetic = sim.kineticEnergy();
@@ -198,11 +213,6 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
                         " below " + formatShort(*scene.stop.unbalanced_force));
         ended = true;
       }
-    }
-    if (!ended && control.cancel != nullptr && control.cancel->load()) {
-      result.end = CompactionEnd::Cancelled;
-      result.end_reason = "cancelled at t = " + formatShort(sim.time()) + " s";
-      ended = true;
     }
     const auto now = std::chrono::steady_clock::now();
     if ((control.progress || control.live) && (ended || now - last_progress >= kProgressInterval)) {
