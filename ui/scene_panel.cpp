@@ -115,6 +115,12 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   addNumber(time, "stop.kinetic_energy", tr("kinetic energy limit"), "J", 1.0,
             tr("Settled below this kinetic energy, > 0"),
             [](Scene& s) { return &s.stop.kinetic_energy; });
+  dt_warn_ = new QCheckBox(tr("warn only"), this);
+  dt_warn_->setToolTip(
+      tr("time.dt_check \"warn\": a step above the stable limit runs with a "
+         "warning instead of being refused (for runs that probe the limit)"));
+  time->addRow(tr("step above the limit"), dt_warn_);
+  connect(dt_warn_, &QCheckBox::toggled, this, &ScenePanel::edited);
   addOptional(time, "time.dt", tr("time step"), "s", 1.0,
               tr("A fixed step; refused above the stable limit"), tr("auto"),
               [](Scene& s) { return &s.time.dt; });
@@ -158,6 +164,10 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   addNumber(fabric, "fabric.force_threshold", tr("force threshold"), "N", 1.0,
             tr("A contact carries load above this normal force"),
             [](Scene& s) { return &s.fabric.force_threshold; });
+  addOptional(fabric, "fabric.relative_threshold", tr("relative threshold"), "x mean", 1.0,
+              tr("Instead of the force threshold: this multiple of the mean normal force"),
+              tr("off: the force threshold"),
+              [](Scene& s) { return &s.fabric.relative_threshold; });
   layout->addStretch(1);
 
   for (QComboBox* c : {arrangement_, fill_, mode_})
@@ -228,8 +238,9 @@ void ScenePanel::setScene(const Scene& scene) {
     const std::optional<double>& v = *f.target(base_);
     f.edit->setText(v ? shown(*v / f.scale) : QString());
   }
-  const QSignalBlocker block(tension_);
+  const QSignalBlocker block(tension_), block_warn(dt_warn_);
   tension_->setChecked(scene.contact.tension);
+  dt_warn_->setChecked(scene.time.dt_check_warn);
   QStringList stages;
   for (double p : base_.oedometer->stages) stages << shown(p * 1e-3);
   stages_->setText(stages.join(", "));
@@ -258,6 +269,7 @@ Scene ScenePanel::scene() const {
       v = parseNumber(f.edit, f.key) * f.scale;
   }
   s.contact.tension = tension_->isChecked();
+  s.time.dt_check_warn = dt_warn_->isChecked();
   s.oedometer->stages.clear();
   for (const QString& part : stages_->text().split(',', Qt::SkipEmptyParts)) {
     bool ok = false;

@@ -137,6 +137,9 @@ class TestMainWindow : public QObject {
       QVERIFY2(QString(e.what()).contains("contact.restitution"), e.what());
     }
     panel->field("contact.restitution")->clear();
+    panel->field("fabric.relative_threshold")->setText("2");
+    QCOMPARE(w.editedScene().fabric.relative_threshold.value_or(-1), 2.0);
+    panel->field("fabric.relative_threshold")->clear();
     auto* stages = w.scenePanel()->findChild<QLineEdit*>("oedometer.stages");
     stages->setText("50, 100, 200");
     QCOMPARE(w.editedScene().oedometer->stressLevels(), (std::vector<double>{5e4, 1e5, 2e5}));
