@@ -30,12 +30,21 @@ struct ContactForce {
 // The linear law for one contact. n points from the second body to the first, v_rel is
 // the first body's contact-point velocity relative to the second's, `shear` the
 // tangential spring (updated in place).
+// Friction and Damping are known at compile time (ContactFeatures): a scene without them
+// does not pay for their arithmetic.
+template <bool Friction, bool Damping>
 ContactForce linearContact(const Vec3& n, double overlap, const Vec3& v_rel, double m_eff,
                            double gn, const ContactParameters& p, double dt, Vec3& shear) {
   ContactForce out;
   const double vn = v_rel.dot(n);
-  double fn = p.kn * overlap - gn * m_eff * vn;
+  double fn = p.kn * overlap;
+  if constexpr (Damping) fn -= gn * m_eff * vn;
   if (!p.tension && fn < 0.0) fn = 0.0;
+  if constexpr (!Friction) {
+    out.force = fn * n;
+    out.fn = fn;
+    return out;
+  }
   const Vec3 vt = v_rel - vn * n;
   // Keep the spring in the tangent plane as the contact rotates, at its length.
   const double length = shear.norm();
@@ -43,7 +52,7 @@ ContactForce linearContact(const Vec3& n, double overlap, const Vec3& v_rel, dou
   const double projected = shear.norm();
   if (projected > 0.0) shear *= length / projected;
   shear += vt * dt;
-  const Vec3 damping = -p.gt * m_eff * vt;
+  const Vec3 damping = Damping ? Vec3(-p.gt * m_eff * vt) : Vec3(Vec3::Zero());
   Vec3 ft = -p.kt * shear + damping;
   const double cap = p.mu * std::abs(fn);
   const double magnitude = ft.norm();
@@ -116,6 +125,7 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
   skin_ = n > 0 ? s.skin_fraction * r_min : 0.0;
   wall_gn_.resize(n);
   for (std::size_t i = 0; i < n; ++i) wall_gn_[i] = normalDamping(s.wall, mass_[i]);
+  features_ = contactFeatures(s);
   force_.assign(n, Vec3::Zero());
   torque_.assign(n, Vec3::Zero());
   wall_force_.assign(walls_.size(), Vec3::Zero());
@@ -325,7 +335,48 @@ bool Simulation::needsRebuild() const {
   return worst > limit;
 }
 
+ContactFeatures contactFeatures(const SimulationSettings& s) {
+  if (!s.specialise) return ContactFeatures{true, true, true, true};
+  ContactFeatures f{false, false, false, false};
+  for (const ContactParameters* p : {&s.particle, &s.wall}) {
+    f.friction = f.friction || p->mu > 0.0;  // with kt = 0 the viscous part still acts
+    // A restitution of 1 means no normal damping, as gn = 0 does.
+    const bool normal = p->restitution ? *p->restitution < 1.0 : p->gn != 0.0;
+    f.damping = f.damping || normal || p->gt != 0.0;
+    f.rolling = f.rolling || (p->beta > 0.0 && p->kt > 0.0 && p->mu > 0.0 && p->eta > 0.0);
+  }
+  f.gravity = s.gravity != Vec3::Zero();
+  return f;
+}
+
 void Simulation::computeForces() {
+  // One instantiation per combination of features, chosen once per step.
+  using Kernel = void (Simulation::*)();
+  static constexpr Kernel kernels[16] = {
+      &Simulation::computeForcesFor<false, false, false, false>,
+      &Simulation::computeForcesFor<false, false, false, true>,
+      &Simulation::computeForcesFor<false, false, true, false>,
+      &Simulation::computeForcesFor<false, false, true, true>,
+      &Simulation::computeForcesFor<false, true, false, false>,
+      &Simulation::computeForcesFor<false, true, false, true>,
+      &Simulation::computeForcesFor<false, true, true, false>,
+      &Simulation::computeForcesFor<false, true, true, true>,
+      &Simulation::computeForcesFor<true, false, false, false>,
+      &Simulation::computeForcesFor<true, false, false, true>,
+      &Simulation::computeForcesFor<true, false, true, false>,
+      &Simulation::computeForcesFor<true, false, true, true>,
+      &Simulation::computeForcesFor<true, true, false, false>,
+      &Simulation::computeForcesFor<true, true, false, true>,
+      &Simulation::computeForcesFor<true, true, true, false>,
+      &Simulation::computeForcesFor<true, true, true, true>,
+  };
+  const ContactFeatures& f = features_;
+  (this->*kernels[(f.friction ? 8 : 0) + (f.damping ? 4 : 0) + (f.rolling ? 2 : 0) +
+                  (f.gravity ? 1 : 0)])();
+}
+
+template <bool Friction, bool Damping, bool Rolling, bool Gravity>
+void Simulation::computeForcesFor() {
   const std::size_t n = p_.size();
   const double dt = settings_.dt;
   const ContactParameters& pp = settings_.particle;
@@ -352,12 +403,12 @@ void Simulation::computeForces() {
     const Vec3 v_rel = (p_.velocity[i] + p_.angular_velocity[i].cross(arm_i)) -
                        (p_.velocity[j] + p_.angular_velocity[j].cross(arm_j));
     const double m_eff = pair_m_eff_[kk];
-    const ContactForce c =
-        linearContact(normal, overlap, v_rel, m_eff, pair_gn_[kk], pp, dt, shear_[kk]);
+    const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
+                                                            pair_gn_[kk], pp, dt, shear_[kk]);
     const Vec3 tangential = c.force - c.fn * normal;
     pair_force_[kk] = c.force;
     Vec3 rolling_moment = Vec3::Zero();
-    if (pp.beta > 0.0) {
+    if (Rolling && pp.beta > 0.0) {
       const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
       rolling_moment = rollingMoment(normal, p_.angular_velocity[i] - p_.angular_velocity[j], r_eff,
                                      c.fn, pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
@@ -373,7 +424,7 @@ void Simulation::computeForces() {
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    Vec3 f = mass_[i] * settings_.gravity, t = Vec3::Zero();
+    Vec3 f = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero()), t = Vec3::Zero();
     // Fixed order: the pairs of i as listed, then the walls.
     for (std::int32_t e = incidence_offset_[i]; e < incidence_offset_[i + 1]; ++e) {
       const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
@@ -398,11 +449,11 @@ void Simulation::computeForces() {
       }
       const Vec3 arm = -p_.radius[i] * wall.normal;
       const Vec3 v_rel = p_.velocity[i] + p_.angular_velocity[i].cross(arm) - wall.velocity;
-      const ContactForce c = linearContact(wall.normal, overlap, v_rel, mass_[i], wall_gn_[i], wp,
-                                           dt, wall_shear_[slot]);
+      const ContactForce c = linearContact<Friction, Damping>(
+          wall.normal, overlap, v_rel, mass_[i], wall_gn_[i], wp, dt, wall_shear_[slot]);
       f += c.force;
       t += arm.cross(c.force - c.fn * wall.normal);
-      if (wp.beta > 0.0) {
+      if (Rolling && wp.beta > 0.0) {
         t += rollingMoment(wall.normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
                            wp.eta * wp.mu, dt, wall_rolling_[slot]);
       }

@@ -43,6 +43,16 @@ struct Wall {
   std::optional<WallServo> servo;  ///< Force control; none: the wall keeps `velocity`.
 };
 
+/// What a scene's contacts need, known when the simulation starts: the force loop is
+/// instantiated for exactly these (a scene without friction or rolling resistance does
+/// not pay for them). Results are the same as with every feature on.
+struct ContactFeatures {
+  bool friction = true;  ///< Some contact has mu > 0.
+  bool damping = true;   ///< Some contact has normal or tangential damping.
+  bool rolling = true;   ///< Some contact has rolling resistance (beta, kt, mu, eta > 0).
+  bool gravity = true;   ///< Gravity is not zero.
+};
+
 struct SimulationSettings {
   ContactParameters particle;   ///< Particle-particle law.
   ContactParameters wall;       ///< Particle-wall law.
@@ -51,7 +61,13 @@ struct SimulationSettings {
   /// Verlet skin as a fraction of the smallest radius: pairs closer than r_i + r_j + skin
   /// are listed; the list is rebuilt when a particle has moved half the skin.
   double skin_fraction = 0.2;
+  /// false: the force loop computes every feature whatever the scene uses (for checking
+  /// that the specialised loops give the same results, and for measuring their gain).
+  bool specialise = true;
 };
+
+/// The features the contacts of `settings` use (all of them when specialise is false).
+ContactFeatures contactFeatures(const SimulationSettings& settings);
 
 /// Outcome of step().
 struct StepStatus {
@@ -105,12 +121,15 @@ class Simulation {
   };
   void buildNeighbourList();
   void computeForces();
+  template <bool Friction, bool Damping, bool Rolling, bool Gravity>
+  void computeForcesFor();
   bool needsRebuild() const;
   void driveServoWalls();
 
   void orderByCell();
 
   SimulationSettings settings_;
+  ContactFeatures features_;         // what the force loop computes, from settings_ and damping
   ParticleSet p_;                    // in cell order (memory locality), not id order
   std::vector<std::int32_t> id_of_;  // particle id of each internal index
   std::vector<double> mass_, inv_mass_, inv_inertia_;

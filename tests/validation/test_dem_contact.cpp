@@ -319,6 +319,73 @@ class TestDemContact : public QObject {
     QVERIFY(results[0] == results[1]);
     QVERIFY(results[0] == results[2]);
   }
+
+  void specialisedForceLoopsGiveTheSameResults_data() {
+    QTest::addColumn<double>("mu");
+    QTest::addColumn<double>("beta");
+    QTest::addColumn<double>("gn");
+    QTest::addColumn<double>("gt");
+    QTest::addColumn<double>("g");
+    QTest::newRow("frictionless, undamped") << 0.0 << 0.0 << 0.0 << 0.0 << 0.0;
+    QTest::newRow("friction only") << 0.5 << 0.0 << 0.0 << 0.0 << 0.0;
+    QTest::newRow("damped, no friction") << 0.0 << 0.12 << 1.6e4 << 0.8e4 << 0.0;
+    QTest::newRow("friction and rolling, gravity") << 0.5 << 0.12 << 0.0 << 0.0 << -9.81;
+    QTest::newRow("everything") << 0.5 << 0.12 << 1.6e4 << 0.8e4 << -9.81;
+  }
+
+  void specialisedForceLoopsGiveTheSameResults() {
+    // The loop instantiated for a scene's features against the loop that computes all of
+    // them: the same bytes, contacts with walls and particles, sliding and rolling included.
+    QFETCH(double, mu);
+    QFETCH(double, beta);
+    QFETCH(double, gn);
+    QFETCH(double, gt);
+    QFETCH(double, g);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    ParticleSet ps;
+    for (int k = 0; k < 125; ++k) {
+      ps.add(Vec3(k % 5 - 2, k / 5 % 5 - 2, k / 25 - 2) * 2.05e-3, 1e-3 - 1e-4 * (k % 3), kDensity,
+             -1);
+      ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 2.0;
+      ps.angular_velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 500.0;
+    }
+    std::vector<Wall> box;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double side : {-1.0, 1.0}) {
+        Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
+        point[axis] = side * 5.2e-3;
+        normal[axis] = -side;
+        box.push_back({point, normal, Vec3::Zero(), {}});
+      }
+    }
+    SimulationSettings s;
+    s.particle.mu = s.wall.mu = mu;
+    s.particle.beta = s.wall.beta = beta;
+    s.particle.gn = s.wall.gn = gn;
+    s.particle.gt = s.wall.gt = gt;
+    s.gravity = Vec3(0, 0, g);
+    s.dt = 1e-7;
+    const ContactFeatures features = contactFeatures(s);
+    QCOMPARE(features.friction, mu > 0);
+    QCOMPARE(features.rolling, beta > 0 && mu > 0);
+    QCOMPARE(features.damping, gn > 0 || gt > 0);
+    QCOMPARE(features.gravity, g != 0);
+    s.specialise = true;
+    Simulation fast(ps, box, s);
+    s.specialise = false;
+    Simulation full(ps, box, s);
+    std::size_t seen = 0;  // contacts met along the way
+    for (int block = 0; block < 400; ++block) {
+      QVERIFY(fast.step(10).ok);
+      QVERIFY(full.step(10).ok);
+      const std::vector<ContactRow> c = fast.contacts();
+      seen += c.size();
+      QVERIFY(c == full.contacts());
+      QVERIFY(fast.state() == full.state());
+    }
+    QVERIFY2(seen > 100, qPrintable(QString::number(seen)));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestDemContact)
