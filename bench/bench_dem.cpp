@@ -6,8 +6,8 @@
 // that computes every feature, to measure what the specialised loops save. Radii are
 // grown by 0.5 % so that the packing's tangent pairs all touch: a dense network like a
 // compacted specimen's, where the per-contact arithmetic is what costs.
-// Prints one Markdown row: particles, threads, steps, particle-steps per second,
-// contacts at the end, peak RSS.
+// Prints one Markdown row: particles, threads, steps, contact law, loop, particle-steps per
+// second, contacts at the end, peak RSS (MiB), simulation arrays per particle (bytes).
 
 #include <omp.h>
 
@@ -60,8 +60,10 @@ int main(int argc, char** argv) {
   const bench::Timing t = bench::measure([&] { sim.step(steps); }, 0, 1);
   const double rate =
       static_cast<double>(packed.particles.size()) * static_cast<double>(steps) / t.median_s;
-  std::printf("| %zu | %d | %ld | %s | %s | %.3g | %zu | %.0f |\n", packed.particles.size(),
-              omp_get_max_threads(), steps, contact.c_str(), generic ? "generic" : "specialised",
-              rate, sim.contacts().size(), bench::peakMemoryMiB());
+  std::printf(
+      "| %zu | %d | %ld | %s | %s | %.3g | %zu | %.0f | %.0f |\n", packed.particles.size(),
+      omp_get_max_threads(), steps, contact.c_str(), generic ? "generic" : "specialised", rate,
+      sim.contacts().size(), bench::peakMemoryMiB(),
+      static_cast<double>(sim.memoryBytes()) / static_cast<double>(packed.particles.size()));
   return 0;
 }

@@ -608,4 +608,28 @@ std::vector<ContactRow> Simulation::contacts() const {
   return out;
 }
 
+namespace {
+template <typename T>
+std::size_t bytesOf(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+std::size_t Simulation::memoryBytes() const {
+  std::size_t b = bytesOf(p_.position) + bytesOf(p_.velocity) + bytesOf(p_.angular_velocity) +
+                  bytesOf(p_.radius) + bytesOf(p_.density) + bytesOf(p_.interval) +
+                  bytesOf(p_.fabric) + bytesOf(p_.fixed);
+  b += bytesOf(id_of_) + bytesOf(mass_) + bytesOf(inv_mass_) + bytesOf(inv_inertia_) +
+       bytesOf(force_) + bytesOf(torque_) + bytesOf(wall_gn_) + bytesOf(built_at_) +
+       bytesOf(incidence_offset_);
+  b += bytesOf(pairs_) + bytesOf(shear_) + bytesOf(rolling_) + bytesOf(pair_force_) +
+       bytesOf(pair_torque_i_) + bytesOf(pair_torque_j_) + bytesOf(pair_fn_) + bytesOf(pair_ft_) +
+       bytesOf(pair_overlap_) + bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
+  b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_ft_) +
+       bytesOf(wall_overlap_) + bytesOf(wall_particle_force_);
+  b += bytesOf(walls_) + bytesOf(wall_force_) + bytesOf(wall_contacts_) + bytesOf(wall_damping_) +
+       bytesOf(wall_force_before_);
+  return b;
+}
+
 }  // namespace soilfabric::dem

@@ -114,6 +114,9 @@ class Simulation {
   double unbalancedForceRatio() const;
   /// Number of particle-particle contacts with overlap > 0 now.
   std::size_t particleContactCount() const;
+  /// Heap memory held by the simulation's arrays (bytes): particle state and per-particle
+  /// work arrays, the Verlet list with its histories, and the wall contacts.
+  std::size_t memoryBytes() const;
 
  private:
   struct Pair {
