@@ -386,6 +386,19 @@ class TestDemContact : public QObject {
     }
     QVERIFY2(seen > 100, qPrintable(QString::number(seen)));
   }
+
+  void memoryAccountsForParticlesAndWallSlots() {
+    ParticleSet ps;
+    for (int k = 0; k < 100; ++k) ps.add(Vec3(k * 3e-3, 0, 0), 1e-3, kDensity, -1);
+    SimulationSettings s;
+    s.dt = 1e-7;
+    const Simulation bare(ps, {}, s);
+    const Simulation walled(ps, {Wall{Vec3(0, 0, -1e-3), Vec3::UnitZ(), Vec3::Zero(), {}}}, s);
+    QVERIFY(bare.memoryBytes() >= 100 * (3 * sizeof(Vec3) + 2 * sizeof(double)));
+    // One wall adds its per-particle contact slots: springs, forces and overlap.
+    QVERIFY(walled.memoryBytes() - bare.memoryBytes() >=
+            100 * (3 * sizeof(Vec3) + 3 * sizeof(double)));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestDemContact)
