@@ -58,6 +58,10 @@ set_tests_properties(test_snapshot PROPERTIES LABELS "render" TIMEOUT 600
   ENVIRONMENT "DISPLAY=")
 
 if(SOILFABRIC_BUILD_GUI)
+  # The desktop application answers --version with no display at all.
+  add_test(NAME gui_version_without_display COMMAND soilfabric --version)
+  set_tests_properties(gui_version_without_display PROPERTIES LABELS "unit"
+    ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=" PASS_REGULAR_EXPRESSION "^soilfabric [0-9]+\\.[0-9]+")
   soilfabric_add_qtest(test_main_window SOURCES ui/test_main_window.cpp
     LIBS soilfabric_ui LABELS ui)
 endif()
