@@ -2,6 +2,8 @@ cmake_minimum_required(VERSION 3.22)
 # C is needed by Debian's VTK config (it asks for MPI::MPI_C).
 project(SoilFabric VERSION 0.1.0 DESCRIPTION "Primary fabric of granular soils" LANGUAGES C CXX)
 
+include(GNUInstallDirs)
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -51,3 +53,28 @@ if(SOILFABRIC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation and the Debian package (cpack -G DEB in the build directory).
+install(FILES
+  resources/scenes/default.json resources/scenes/small.json
+  resources/scenes/ng-cu2.0.json resources/scenes/ng-cu2.5.json
+  resources/scenes/wg-cu3.0.json resources/scenes/wg-cu3.5.json
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/soilfabric/scenes)
+install(FILES packaging/soilfabric.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES resources/icons/soilfabric.svg
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME soilfabric)
+set(CPACK_PACKAGE_VENDOR "SoilFabric developers")
+set(CPACK_PACKAGE_CONTACT "SoilFabric developers <soilfabric@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Primary fabric of granular soils: packing, DEM oedometer, PF/LP analysis")
+set(CPACK_PACKAGE_DESCRIPTION "SoilFabric turns a grain size distribution into a sphere packing, compacts it in a zero-gravity DEM oedometer and separates the load-carrying primary fabric from loose particles by size class, with force chains and headless snapshots. Includes the Qt 6 desktop application (soilfabric) and the headless command (soilfabric-cli).")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+# Dependencies from the linked libraries (dpkg-shlibdeps), plus what runs off-screen.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri")
+include(CPack)

@@ -29,3 +29,8 @@ if(SOILFABRIC_BUILD_GUI)
   add_executable(soilfabric gui_main.cpp)
   target_link_libraries(soilfabric PRIVATE soilfabric_ui soilfabric_warnings)
 endif()
+
+install(TARGETS soilfabric-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(SOILFABRIC_BUILD_GUI)
+  install(TARGETS soilfabric RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
