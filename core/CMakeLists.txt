@@ -39,6 +39,7 @@ add_library(soilfabric_core STATIC
   io/hdf5_file.cpp
   io/result_file.cpp
   io/result_frame.cpp
+  io/xdmf_file.cpp
   io/csv_export.cpp
   io/gsd_json.cpp
   io/fabric_report_json.cpp

@@ -216,6 +216,11 @@ void writeInt32s(hid_t parent, const std::string& name, const std::int32_t* data
   writeTyped(parent, name, H5T_STD_I32LE, H5T_NATIVE_INT32, data, rows, 1, units);
 }
 
+void writeInt32Table(hid_t parent, const std::string& name, const std::int32_t* data,
+                     std::size_t rows, std::size_t columns, const std::string& units) {
+  writeTyped(parent, name, H5T_STD_I32LE, H5T_NATIVE_INT32, data, rows, columns, units);
+}
+
 void writeInt8s(hid_t parent, const std::string& name, const std::int8_t* data, std::size_t rows,
                 const std::string& units) {
   writeTyped(parent, name, H5T_STD_I8LE, H5T_NATIVE_INT8, data, rows, 1, units);

@@ -73,6 +73,9 @@ void writeInt32s(hid_t parent, const std::string& name, const std::int32_t* data
                  const std::string& units);
 void writeInt8s(hid_t parent, const std::string& name, const std::int8_t* data, std::size_t rows,
                 const std::string& units);
+/// An int32 dataset of `rows` x `columns` values, row-major.
+void writeInt32Table(hid_t parent, const std::string& name, const std::int32_t* data,
+                     std::size_t rows, std::size_t columns, const std::string& units);
 
 /// Reads a dataset that must have exactly `rows` x `columns` values (rows may be
 /// kAnyRows to accept any length). Throws InputError naming `context` otherwise.

@@ -1,6 +1,7 @@
 #include "io/result_file.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <initializer_list>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "common/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/xdmf_file.hpp"
 
 namespace soilfabric {
 
@@ -218,6 +220,20 @@ void writeContacts(hid_t file, const std::vector<ContactRow>& contacts) {
   hdf5::writeDoubles(group.get(), "fn", fn.data(), n, 1, "N");
   hdf5::writeDoubles(group.get(), "ft", ft.data(), n, 1, "N");
   hdf5::writeDoubles(group.get(), "overlap", overlap.data(), n, 1, "m");
+  // The particle-particle contacts again as line cells for viewers (the XDMF companion):
+  // node pairs and their forces, wall contacts left out.
+  std::vector<std::int32_t> nodes;
+  std::vector<double> pair_fn, pair_ft;
+  for (const ContactRow& c : contacts) {
+    if (c.b < 0) continue;
+    nodes.push_back(c.a);
+    nodes.push_back(c.b);
+    pair_fn.push_back(c.fn);
+    pair_ft.push_back(c.ft);
+  }
+  hdf5::writeInt32Table(group.get(), "pair_nodes", nodes.data(), pair_fn.size(), 2, "particle ids");
+  hdf5::writeDoubles(group.get(), "pair_fn", pair_fn.data(), pair_fn.size(), 1, "N");
+  hdf5::writeDoubles(group.get(), "pair_ft", pair_ft.data(), pair_ft.size(), 1, "N");
 }
 
 std::vector<ContactRow> readContacts(hid_t file, const std::string& context,
@@ -360,6 +376,9 @@ void writeResultFile(const std::string& path, const ResultFile& result) {
       throw Error("HDF5: flushing " + path + " failed");
   }
   atomic.commit();
+  // The XDMF companion for ParaView, pointing into the file just written.
+  writeTextFileAtomically(xdmfPathFor(path),
+                          xdmfDocument(result, std::filesystem::path(path).filename().string()));
 }
 
 ResultFile readResultFile(const std::string& path) {

@@ -2,10 +2,12 @@
 // atomic replacement; CSV export.
 #include <QtTest>
 
+#include <hdf5.h>
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QThread>
+#include <QXmlStreamReader>
 #include <random>
 
 #include "common/error.hpp"
@@ -173,7 +175,53 @@ class TestResultFile : public QObject {
     QCOMPARE(readResultFile(path).particles.size(), std::size_t{10});
     QVERIFY_THROWS_EXCEPTION(
         Error, writeResultFile(dir.filePath("no/such/dir/x.h5").toStdString(), sampleResult(1)));
-    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"keep.h5"});  // no temp left
+    // No temporary file left; the XDMF companion is the only other file.
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files), (QStringList{"keep.h5", "keep.xdmf"}));
+  }
+
+  void xdmfCompanionPointsAtDatasetsOfItsSize() {
+    // Every DataItem names the HDF5 file beside it, a dataset in it, and that dataset's
+    // size; the contact lines are the particle-particle contacts only.
+    QTemporaryDir dir;
+    const ResultFile r = sampleResult(200);
+    const std::string h5 = dir.filePath("state.h5").toStdString();
+    writeResultFile(h5, r);
+    QFile xml(dir.filePath("state.xdmf"));
+    QVERIFY(xml.open(QIODevice::ReadOnly));
+    QXmlStreamReader reader(&xml);
+    hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    QVERIFY(file >= 0);
+    int items = 0, grids = 0;
+    QString topology_elements;
+    while (!reader.atEnd()) {
+      reader.readNext();
+      if (!reader.isStartElement()) continue;
+      if (reader.name() == QString("Grid")) ++grids;
+      if (reader.name() == QString("Topology") &&
+          reader.attributes().value("TopologyType") == QString("Polyline"))
+        topology_elements = reader.attributes().value("NumberOfElements").toString();
+      if (reader.name() != QString("DataItem")) continue;
+      qint64 expected = 1;
+      for (const QString& d : reader.attributes().value("Dimensions").toString().split(' '))
+        expected *= d.toLongLong();
+      const QStringList where = reader.readElementText().trimmed().split(':');
+      QCOMPARE(where.size(), 2);
+      QCOMPARE(where[0], QString("state.h5"));
+      const hid_t set = H5Dopen2(file, where[1].toStdString().c_str(), H5P_DEFAULT);
+      QVERIFY2(set >= 0, qPrintable(where[1]));
+      const hid_t space = H5Dget_space(set);
+      QCOMPARE(static_cast<qint64>(H5Sget_simple_extent_npoints(space)), expected);
+      H5Sclose(space);
+      H5Dclose(set);
+      ++items;
+    }
+    H5Fclose(file);
+    QVERIFY(!reader.hasError());
+    QCOMPARE(grids, 2);
+    QCOMPARE(items, 11);  // particles: geometry + 6 arrays; contacts: cells, geometry, fn, ft
+    std::size_t pairs = 0;
+    for (const ContactRow& c : r.contacts) pairs += c.b >= 0 ? 1 : 0;
+    QCOMPARE(topology_elements.toULongLong(), static_cast<qulonglong>(pairs));
   }
 
   void particlesCsvHasTheInterfaceHeaderAndRoundTripNumbers() {
