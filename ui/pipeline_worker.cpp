@@ -5,18 +5,12 @@
 
 #include "common/error.hpp"
 #include "dem/simulation_frame.hpp"
+#include "io/result_frame.hpp"
 #include "pipeline/pipeline_stages.hpp"
 
 namespace soilfabric::ui {
 
 namespace {
-
-std::vector<double> intervalDiameters(const ResultFile& file) {
-  std::vector<double> d;
-  if (file.gsd)
-    for (const IntervalCount& c : file.gsd->list.intervals) d.push_back(c.interval.d);
-  return d;
-}
 
 // Live frames no more often than this: the view cannot show more, copying costs.
 constexpr auto kFrameInterval = std::chrono::milliseconds(40);
@@ -130,13 +124,7 @@ ResultPointer PipelineWorker::compact(const Scene& scene, const ResultPointer& s
   emit progress("compaction", 0.0, tr("setting up the oedometer"));
   pipeline::CompactedState run = pipeline::compactSpecimen(scene, *specimen, control);
   auto state = std::make_shared<const ResultFile>(std::move(run.state));
-  auto frame = std::make_shared<Frame>();
-  frame->stage = "compaction";
-  frame->particles = state->particles;
-  frame->contacts = state->contacts;
-  frame->walls = state->walls;
-  frame->interval_diameters = diameters;
-  mailbox_->publish(std::move(frame));
+  mailbox_->publish(std::make_shared<const Frame>(frameFromResult(*state)));
   emit compacted(state, QString::fromStdString(state->compaction_end_reason));
   return state;
 }
@@ -146,12 +134,8 @@ void PipelineWorker::analyse(const Scene& scene, const ResultPointer& state) {
   auto classified = std::make_shared<ResultFile>(*state);
   auto report = std::make_shared<const analysis::FabricReport>(
       pipeline::analyseState(*classified, analysis::FabricCriterion::fromScene(scene.fabric)));
-  auto frame = std::make_shared<Frame>();
+  auto frame = std::make_shared<Frame>(frameFromResult(*classified));
   frame->stage = "analysis";
-  frame->particles = classified->particles;
-  frame->contacts = classified->contacts;
-  frame->walls = classified->walls;
-  frame->interval_diameters = intervalDiameters(*classified);
   mailbox_->publish(std::move(frame));  // after the compaction's last frame: the newest wins
   emit progress("analysis", 1.0, tr("done"));
   emit analysed(ResultPointer(classified), report);

@@ -7,6 +7,8 @@
 #include <QSlider>
 #include <QTimer>
 
+#include "io/result_frame.hpp"
+
 namespace soilfabric::ui {
 
 namespace {
@@ -45,10 +47,7 @@ ReplayPanel::ReplayPanel(QWidget* parent) : QWidget(parent) {
 
 void ReplayPanel::setSpecimen(std::shared_ptr<const ResultFile> specimen) {
   specimen_ = std::move(specimen);
-  diameters_.clear();
-  if (specimen_ && specimen_->gsd)
-    for (const IntervalCount& c : specimen_->gsd->list.intervals)
-      diameters_.push_back(c.interval.d);
+  diameters_ = specimen_ ? intervalDiameters(*specimen_) : std::vector<double>{};
   modeChanged();
 }
 

@@ -37,11 +37,15 @@ Frame frameFromResult(const ResultFile& result) {
   if (frame.walls.empty() && !result.scene_json.empty()) {
     frame.walls = containerFaces(parseScene(result.scene_json, "scene_json").specimen.container);
   }
-  if (result.gsd) {
-    for (const IntervalCount& c : result.gsd->list.intervals)
-      frame.interval_diameters.push_back(c.interval.d);
-  }
+  frame.interval_diameters = intervalDiameters(result);
   return frame;
+}
+
+std::vector<double> intervalDiameters(const ResultFile& result) {
+  std::vector<double> d;
+  if (result.gsd)
+    for (const IntervalCount& c : result.gsd->list.intervals) d.push_back(c.interval.d);
+  return d;
 }
 
 }  // namespace soilfabric

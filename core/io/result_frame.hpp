@@ -13,4 +13,8 @@ namespace soilfabric {
 /// entry (0 without one). Throws InputError if the stored scene cannot be read.
 Frame frameFromResult(const ResultFile& result);
 
+/// Representative diameter of each GSD interval of `result` (m), coarsest first; empty
+/// without a grading.
+std::vector<double> intervalDiameters(const ResultFile& result);
+
 }  // namespace soilfabric
