@@ -29,6 +29,25 @@ std::vector<ShapeCurvePoint> shapeCurve(const GradingCurve& curve, double f_max)
   return out;
 }
 
+// The shape-curve criteria (Kenney and Lau, Li and Fannin): the smallest `ratio` over the
+// curve up to F = f_max sets the value and the delimiting size; stable if it is >= 1.
+template <typename Ratio>
+StabilityVerdict weakestOnShapeCurve(const GradingCurve& curve, double f_max, Ratio ratio,
+                                     StabilityVerdict v) {
+  double worst = std::numeric_limits<double>::max();
+  for (const ShapeCurvePoint& p : shapeCurve(curve, f_max)) {
+    const double r = ratio(p);
+    if (r < worst) {
+      worst = r;
+      v.delimiting_size = p.d;
+      v.finer_mass_percent = p.f;
+    }
+  }
+  v.value = worst == std::numeric_limits<double>::max() ? 0.0 : worst;
+  v.verdict = v.value >= 1.0 ? "stable" : "unstable";
+  return v;
+}
+
 // Kenney and Lau evaluate narrowly graded soils (Cu <= 3) up to F = 30 %, widely graded
 // ones up to 20 %.
 double kenneyLauFMax(const GradingCurve& curve) { return curve.uniformity() <= 3.0 ? 30.0 : 20.0; }
@@ -45,17 +64,8 @@ StabilityVerdict kenneyLau(const GradingCurve& curve) {
                      "stable",
                      std::nullopt,
                      std::nullopt};
-  double worst = std::numeric_limits<double>::max();
-  for (const ShapeCurvePoint& p : shapeCurve(curve, f_max)) {
-    if (p.h / p.f < worst) {
-      worst = p.h / p.f;
-      v.delimiting_size = p.d;
-      v.finer_mass_percent = p.f;
-    }
-  }
-  v.value = worst == std::numeric_limits<double>::max() ? 0.0 : worst;
-  v.verdict = v.value >= 1.0 ? "stable" : "unstable";
-  return v;
+  return weakestOnShapeCurve(
+      curve, f_max, [](const ShapeCurvePoint& p) { return p.h / p.f; }, v);
 }
 
 StabilityVerdict liFannin(const GradingCurve& curve) {
@@ -70,18 +80,8 @@ StabilityVerdict liFannin(const GradingCurve& curve) {
       "stable",
       std::nullopt,
       std::nullopt};
-  double worst = std::numeric_limits<double>::max();
-  for (const ShapeCurvePoint& p : shapeCurve(curve, f_max)) {
-    const double ratio = p.h / std::min(p.f, 15.0);
-    if (ratio < worst) {
-      worst = ratio;
-      v.delimiting_size = p.d;
-      v.finer_mass_percent = p.f;
-    }
-  }
-  v.value = worst == std::numeric_limits<double>::max() ? 0.0 : worst;
-  v.verdict = v.value >= 1.0 ? "stable" : "unstable";
-  return v;
+  return weakestOnShapeCurve(
+      curve, f_max, [](const ShapeCurvePoint& p) { return p.h / std::min(p.f, 15.0); }, v);
 }
 
 StabilityVerdict kezdi(const GradingCurve& curve) {
