@@ -70,24 +70,40 @@ void writeTyped(hid_t parent, const std::string& name, hid_t file_type, hid_t me
   writeUnits(set.get(), units);
 }
 
+// An open dataset with its rank (-1 if unreadable) and up to two dimensions.
+struct OpenDataset {
+  Handle set;
+  int rank = -1;
+  hsize_t dims[2] = {0, 0};
+  bool dims_ok = false;
+};
+
+OpenDataset openDataset(hid_t parent, const std::string& name, const std::string& context) {
+  if (!exists(parent, name)) throw missing(context, name, "dataset");
+  OpenDataset d;
+  d.set = Handle(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.set.valid()) throw missing(context, name, "dataset");
+  Handle space(H5Dget_space(d.set.get()), H5Sclose);
+  d.rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
+  d.dims_ok =
+      d.rank >= 1 && d.rank <= 2 && H5Sget_simple_extent_dims(space.get(), d.dims, nullptr) >= 0;
+  return d;
+}
+
 // Opens a dataset and checks its shape; returns the row count.
 Handle openShaped(hid_t parent, const std::string& name, std::size_t& rows, std::size_t columns,
                   const std::string& context) {
-  if (!exists(parent, name)) throw missing(context, name, "dataset");
-  Handle set(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!set.valid()) throw missing(context, name, "dataset");
-  Handle space(H5Dget_space(set.get()), H5Sclose);
-  const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
-  hsize_t dims[2] = {0, 0};
+  OpenDataset d = openDataset(parent, name, context);
+  const hsize_t* dims = d.dims;
   const int expected_rank = columns == 1 ? 1 : 2;
-  if (rank != expected_rank || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0 ||
-      (columns != 1 && dims[1] != columns) || (rows != kAnyRows && dims[0] != rows)) {
+  if (d.rank != expected_rank || !d.dims_ok || (columns != 1 && dims[1] != columns) ||
+      (rows != kAnyRows && dims[0] != rows)) {
     throw InputError(context + ": dataset \"" + name + "\" has the wrong shape (expected " +
                      (rows == kAnyRows ? std::string("N") : std::to_string(rows)) + " x " +
                      std::to_string(columns) + ")");
   }
   rows = static_cast<std::size_t>(dims[0]);
-  return set;
+  return std::move(d.set);
 }
 
 template <typename T>
@@ -247,16 +263,10 @@ std::vector<std::int8_t> readInt8s(hid_t parent, const std::string& name, std::s
 }
 
 std::size_t columnCount(hid_t parent, const std::string& name, const std::string& context) {
-  if (!exists(parent, name)) throw missing(context, name, "dataset");
-  Handle set(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!set.valid()) throw missing(context, name, "dataset");
-  Handle space(H5Dget_space(set.get()), H5Sclose);
-  const int rank = space.valid() ? H5Sget_simple_extent_ndims(space.get()) : -1;
-  hsize_t dims[2] = {0, 0};
-  if ((rank != 1 && rank != 2) || H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0) {
+  const OpenDataset d = openDataset(parent, name, context);
+  if (!d.dims_ok)
     throw InputError(context + ": dataset \"" + name + "\" is not a table (file corrupt)");
-  }
-  return rank == 1 ? 1 : static_cast<std::size_t>(dims[1]);
+  return d.rank == 1 ? 1 : static_cast<std::size_t>(d.dims[1]);
 }
 
 std::size_t rowCount(hid_t parent, const std::string& name, const std::string& context) {
