@@ -1,10 +1,14 @@
 # Qt Test suites, one executable per topic, registered with CTest and labelled
 # (unit, validation, regression, render, ui, slow). See docs/TESTING.md.
 
-# soilfabric_add_qtest(NAME SOURCES ... LIBS ... LABELS ... [ENVIRONMENT ...])
+# soilfabric_add_qtest(NAME [OSMESA] SOURCES ... LIBS ... LABELS ... [ENVIRONMENT ...])
+# OSMESA: the test renders off-screen through OSMesa (linked first, see ui/render).
 function(soilfabric_add_qtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(T "OSMESA" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  if(T_OSMESA)
+    soilfabric_use_osmesa(${name})
+  endif()
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS} soilfabric_warnings)
@@ -45,17 +49,9 @@ soilfabric_add_qtest(test_render_info SOURCES render/test_render_info.cpp
   LIBS soilfabric_render LABELS render)
 soilfabric_add_qtest(test_scene_content SOURCES render/test_scene_content.cpp
   LIBS soilfabric_render LABELS unit render)
-# Off-screen through OSMesa: soilfabric_use_osmesa() must come before the other libraries.
-add_executable(test_snapshot render/test_snapshot.cpp)
-soilfabric_use_osmesa(test_snapshot)
-set_target_properties(test_snapshot PROPERTIES AUTOMOC ON)
-target_include_directories(test_snapshot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_snapshot PRIVATE Qt6::Test soilfabric_warnings)
-target_compile_definitions(test_snapshot PRIVATE SOILFABRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME test_snapshot COMMAND test_snapshot)
-# No display at all: the headless path must not need one.
-set_tests_properties(test_snapshot PROPERTIES LABELS "render" TIMEOUT 600
-  ENVIRONMENT "DISPLAY=")
+# Off-screen through OSMesa, with no display at all: the headless path must not need one.
+soilfabric_add_qtest(test_snapshot OSMESA SOURCES render/test_snapshot.cpp
+  LABELS render ENVIRONMENT "DISPLAY=")
 
 if(SOILFABRIC_BUILD_GUI)
   # The desktop application answers --version with no display at all.
