@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -32,6 +33,26 @@ std::vector<std::string> splitList(const std::string& text) {
   for (std::string item; std::getline(in, item, ',');)
     if (!item.empty()) items.push_back(item);
   return items;
+}
+
+// A comma-separated list of names (as the scene file spells them) as their values.
+template <typename Enum>
+std::vector<Enum> parseNames(const std::string& text, const std::string& option,
+                             std::initializer_list<Enum> values, const char* (*name)(Enum)) {
+  std::vector<Enum> out;
+  for (const std::string& item : splitList(text)) {
+    bool found = false;
+    std::string allowed = "must each be one of";
+    for (Enum e : values) {
+      allowed += std::string(" ") + name(e);
+      if (item == name(e)) {
+        out.push_back(e);
+        found = true;
+      }
+    }
+    if (!found) throw InputError::field(option, item, allowed);
+  }
+  return out;
 }
 
 // A run's figures as stored in runs/NAME/run.json, so an interrupted study resumes.
@@ -140,28 +161,12 @@ int runStudyCommand(const Args& args) {
   study::StudyPlan plan;
   for (const StudyPreset& p : kStudyPresets) plan.presets.emplace_back(p.name);
   if (auto v = a.value("--presets")) plan.presets = splitList(*v);
-  if (auto v = a.value("--arrangements")) {
-    plan.arrangements.clear();
-    for (const std::string& s : splitList(*v)) {
-      if (s == "layer-wise")
-        plan.arrangements.push_back(Arrangement::LayerWise);
-      else if (s == "discrete")
-        plan.arrangements.push_back(Arrangement::Discrete);
-      else
-        throw InputError::field("--arrangements", s, "must be layer-wise and/or discrete");
-    }
-  }
-  if (auto v = a.value("--fills")) {
-    plan.fills.clear();
-    for (const std::string& s : splitList(*v)) {
-      if (s == "original")
-        plan.fills.push_back(PackingFill::Original);
-      else if (s == "complete")
-        plan.fills.push_back(PackingFill::Complete);
-      else
-        throw InputError::field("--fills", s, "must be original and/or complete");
-    }
-  }
+  if (auto v = a.value("--arrangements"))
+    plan.arrangements = parseNames(
+        *v, "--arrangements", {Arrangement::LayerWise, Arrangement::Discrete}, arrangementName);
+  if (auto v = a.value("--fills"))
+    plan.fills =
+        parseNames(*v, "--fills", {PackingFill::Original, PackingFill::Complete}, fillName);
   if (auto v = a.number("--seeds", 1, false, "must be an integer 1..100")) {
     if (*v != std::floor(*v))
       throw InputError::field("--seeds", *a.value("--seeds"), "must be an integer 1..100");
