@@ -47,6 +47,7 @@ add_library(soilfabric_core STATIC
   model/contact_set.cpp
   model/particle_set.cpp
   oedometer/compaction.cpp
+  packing/column_densification.cpp
   packing/packing_measures.cpp
   pipeline/pipeline_stages.cpp
   packing/packing_report.cpp

@@ -70,6 +70,10 @@ ResultPointer PipelineWorker::pack(const Scene& scene) {
     waitWhilePaused();
     emit progress("packing", fraction, tr("%1 particles placed").arg(placed));
   };
+  hooks.densifying = [this](double fraction) {
+    waitWhilePaused();
+    emit progress("packing", fraction, tr("densifying the column"));
+  };
   hooks.placed = [&](const ParticleSet& placed) {
     const auto now = std::chrono::steady_clock::now();
     if (now - last_frame < kFrameInterval) return;

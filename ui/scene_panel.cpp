@@ -66,6 +66,12 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   fill_->addItems({"complete", "original"});
   fill_->setToolTip(tr("complete: every particle placed; original: the published front rules"));
   specimen->addRow(tr("fill"), fill_);
+  densify_ = new QCheckBox(tr("densify a column taller than the box"), this);
+  densify_->setToolTip(
+      tr("specimen.densify: a short frictionless DEM relaxation brings a "
+         "complete packing that grew too tall down to the box height"));
+  specimen->addRow(tr("densify"), densify_);
+  connect(densify_, &QCheckBox::toggled, this, &ScenePanel::edited);
   seed_ = new QSpinBox(this);
   seed_->setRange(0, 1 << 30);
   seed_->setToolTip(tr("Random seed of the packing (specimen.seed)"));
@@ -128,8 +134,8 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
             tr("Time between stored samples of the time series, > 0"),
             [](Scene& s) { return &s.time.output_every; });
   addOptional(time, "stop.unbalanced_force", tr("unbalanced force limit"), "-", 1.0,
-              tr("Also settled when the unbalanced force ratio is below this"), tr("off"),
-              [](Scene& s) { return &s.stop.unbalanced_force; });
+              tr("Settled also needs the unbalanced force ratio (static equilibrium) below this"),
+              tr("off"), [](Scene& s) { return &s.stop.unbalanced_force; });
 
   QFormLayout* oedometer = group(tr("Oedometer"));
   mode_ = new QComboBox(this);
@@ -238,8 +244,9 @@ void ScenePanel::setScene(const Scene& scene) {
     const std::optional<double>& v = *f.target(base_);
     f.edit->setText(v ? shown(*v / f.scale) : QString());
   }
-  const QSignalBlocker block(tension_), block_warn(dt_warn_);
+  const QSignalBlocker block(tension_), block_warn(dt_warn_), block_densify(densify_);
   tension_->setChecked(scene.contact.tension);
+  densify_->setChecked(scene.specimen.densify);
   dt_warn_->setChecked(scene.time.dt_check_warn);
   QStringList stages;
   for (double p : base_.oedometer->stages) stages << shown(p * 1e-3);
@@ -269,6 +276,7 @@ Scene ScenePanel::scene() const {
       v = parseNumber(f.edit, f.key) * f.scale;
   }
   s.contact.tension = tension_->isChecked();
+  s.specimen.densify = densify_->isChecked();
   s.time.dt_check_warn = dt_warn_->isChecked();
   s.oedometer->stages.clear();
   for (const QString& part : stages_->text().split(',', Qt::SkipEmptyParts)) {

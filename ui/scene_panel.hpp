@@ -65,7 +65,7 @@ class ScenePanel : public QWidget {
     std::function<std::optional<double>*(Scene&)> target;
   };
   std::vector<OptionalField> optionals_;
-  QCheckBox *tension_ = nullptr, *dt_warn_ = nullptr;
+  QCheckBox *tension_ = nullptr, *dt_warn_ = nullptr, *densify_ = nullptr;
   QLineEdit* stages_ = nullptr;  // comma-separated kPa
 
   Scene base_;

@@ -25,6 +25,9 @@ PackedSpecimen packScene(const LoadedScene& loaded) {
   hooks.progress = [&progress](double fraction, std::int64_t placed) {
     progress.update(fraction, std::to_string(placed) + " placed");
   };
+  hooks.densifying = [&progress](double fraction) {
+    progress.update(fraction, "densifying the column");
+  };
   PackedSpecimen out = pipeline::packScene(loaded.scene, hooks);
   progress.finish(std::to_string(out.report.placed) + " of " + std::to_string(out.report.asked) +
                   " particles placed");
@@ -150,6 +153,12 @@ void printPackingSummary(const PackingReport& r, std::FILE* to) {
                100.0 * r.placedFractionNumber(), 100.0 * r.placedFractionMass());
   std::fprintf(to, "Specimen height: %.4g mm (container %.4g mm)\n", r.specimen_height * 1e3,
                r.container_height * 1e3);
+  if (r.densification.applied) {
+    std::fprintf(to, "Densified: %.4g mm grown -> %.4g mm in %lld relaxation steps%s\n",
+                 r.densification.height_before * 1e3, r.densification.height_after * 1e3,
+                 static_cast<long long>(r.densification.steps),
+                 r.densification.jammed ? " (jammed above the container height)" : "");
+  }
   std::fprintf(to, "Porosity: %.4f overall (target %.4g); core %.4f, shell %.4f, wall layer %.4f\n",
                m.porosity, r.target_porosity, m.core_porosity, m.shell_porosity,
                m.wall_layer_porosity);

@@ -188,14 +188,14 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
     const double kinetic = sim.kineticEnergy();
     const bool calm = kinetic < scene.stop.kinetic_energy;
     const bool balanced =
-        scene.stop.unbalanced_force && sim.unbalancedForceRatio() < *scene.stop.unbalanced_force;
+        !scene.stop.unbalanced_force || sim.unbalancedForceRatio() < *scene.stop.unbalanced_force;
     if (o.mode == PistonMode::Velocity && !holding && piston >= target) {
       sim.setWallVelocity(kPistonWall, Vec3::Zero());
       holding = true;
     }
     const bool stress_held =
         o.mode == PistonMode::Stress ? std::abs(piston - target) <= o.tolerance * target : holding;
-    settled_checks = stress_held && (calm || balanced) ? settled_checks + 1 : 0;
+    settled_checks = stress_held && calm && balanced ? settled_checks + 1 : 0;
     if (settled_checks >= kSettledChecks) {
       settled_checks = 0;
       if (static_cast<std::size_t>(stage) + 1 < levels.size()) {
@@ -206,11 +206,12 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
         result.end_reason =
             "settled at t = " + formatShort(sim.time()) + " s: piston stress " +
             formatShort(piston) + " Pa within " + formatShort(100 * o.tolerance) + " % of " +
-            formatShort(target) + " Pa and " +
-            (calm ? "kinetic energy " + formatShort(kinetic) + " J below " +
-                        formatShort(scene.stop.kinetic_energy) + " J"
-                  : "unbalanced force ratio " + formatShort(sim.unbalancedForceRatio()) +
-                        " below " + formatShort(*scene.stop.unbalanced_force));
+            formatShort(target) + " Pa, kinetic energy " + formatShort(kinetic) + " J below " +
+            formatShort(scene.stop.kinetic_energy) + " J" +
+            (scene.stop.unbalanced_force
+                 ? " and unbalanced force ratio " + formatShort(sim.unbalancedForceRatio()) +
+                       " below " + formatShort(*scene.stop.unbalanced_force)
+                 : std::string());
         ended = true;
       }
     }

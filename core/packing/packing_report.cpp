@@ -38,6 +38,7 @@ PackingReport makePackingReport(const PackingResult& result, const Container& co
   r.placed_by_overlap_rule = result.placed_by_overlap_rule;
   r.placed_by_finer_fallback = result.placed_by_finer_fallback;
   r.placed_in_constriction = result.placed_in_constriction;
+  r.densification = result.densification;
   for (const IntervalPlacement& p : result.intervals) {
     r.placed += p.placed;
     r.asked += p.asked;
@@ -46,10 +47,11 @@ PackingReport makePackingReport(const PackingResult& result, const Container& co
     r.warnings.push_back(
         "the " + std::string(arrangementName(options.arrangement)) +
         " arrangement of this grading cannot reach porosity " + formatShort(target_porosity) +
-        " without overlaps: the specimen is packed at porosity " +
-        formatShort(r.measures.porosity) + ", " + formatShort(r.specimen_height * 1e3) +
-        " mm tall in a " + formatShort(r.container_height * 1e3) +
-        " mm container (the piston starts at its top)");
+        " without overlaps" +
+        (result.densification.applied ? " (densified, its frictionless grains jammed first)" : "") +
+        ": the specimen is packed at porosity " + formatShort(r.measures.porosity) + ", " +
+        formatShort(r.specimen_height * 1e3) + " mm tall in a " +
+        formatShort(r.container_height * 1e3) + " mm container (the piston starts at its top)");
   }
   if (r.placed < r.asked && !result.cancelled) {
     r.warnings.push_back("only " + std::to_string(r.placed) + " of " + std::to_string(r.asked) +

@@ -28,6 +28,7 @@ struct PackingReport {
   std::int64_t placed_by_overlap_rule = 0;    ///< See PackingResult.
   std::int64_t placed_by_finer_fallback = 0;  ///< See PackingResult.
   std::int64_t placed_in_constriction = 0;    ///< See PackingResult.
+  ColumnDensification densification;          ///< See PackingResult.
   /// Placed over asked, by count and by mass (0..1).
   double placedFractionNumber() const;
   double placedFractionMass() const;

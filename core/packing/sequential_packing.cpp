@@ -586,6 +586,19 @@ PackingResult packSpecimen(const ParticleList& list, const Container& container,
   PackingResult result = Packer(list, column, density, options, container).run();
   if (result.cancelled) return result;
   result.column = fitColumnToContainer(result.particles, container);
+  if (options.densify && result.column.taller_than_container) {
+    DensificationControl control;
+    control.progress = options.densifying;
+    control.live = options.placed;
+    control.cancel = options.cancel;
+    result.densification = densifyColumn(result.particles, container, control);
+    result.cancelled = result.densification.cancelled;
+    if (result.densification.applied) {
+      result.column.height = result.densification.height_after;
+      result.column.taller_than_container =
+          result.densification.height_after > container.extent().z() * (1.0 + 1e-9);
+    }
+  }
   return result;
 }
 

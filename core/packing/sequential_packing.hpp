@@ -14,6 +14,7 @@
 #include "geometry/container.hpp"
 #include "gsd/particle_list.hpp"
 #include "model/particle_set.hpp"
+#include "packing/column_densification.hpp"
 #include "packing/specimen_fit.hpp"
 #include "scene/scene.hpp"
 
@@ -32,6 +33,12 @@ struct PackingOptions {
   std::function<void(const ParticleSet& placed)> placed;
   /// Checked every few hundred placements; when it turns true the packing stops.
   const std::atomic<bool>* cancel = nullptr;
+  /// Complete fill: densify a column that grew taller than the container down to its
+  /// height (column_densification.hpp). Off: keep the column as grown (for checking the
+  /// placement rules).
+  bool densify = true;
+  /// Called during the densification with the fraction of the height difference closed.
+  std::function<void(double fraction)> densifying;
 };
 
 /// Asked versus placed, per size interval.
@@ -59,6 +66,8 @@ struct PackingResult {
   std::int64_t placed_in_constriction = 0;    ///< Discrete: spheres put in a face's gap.
   /// Complete mode: how the grown column was fitted to the container height.
   ColumnFit column;
+  /// Complete mode: how a column taller than the container was densified.
+  ColumnDensification densification;
 };
 
 /// Packs `list` into `container` with grain density `density` (kg/m^3).

@@ -12,6 +12,7 @@ PackedSpecimen packScene(const Scene& scene, const PackingOptions& hooks) {
   options.arrangement = scene.specimen.arrangement;
   options.fill = scene.specimen.fill;
   options.seed = scene.specimen.seed;
+  options.densify = scene.specimen.densify;
   out.packing =
       packSpecimen(out.gsd.list, scene.specimen.container, scene.specimen.density, options);
   out.report =

@@ -38,6 +38,9 @@ struct SpecimenSection {
   Arrangement arrangement = Arrangement::LayerWise;
   PackingFill fill = PackingFill::Complete;
   std::uint64_t seed = 1;  ///< Random seed of the packing.
+  /// Complete fill: a grown column taller than the container is densified to its height
+  /// by a short frictionless DEM relaxation (docs/packing.md); false keeps it as grown.
+  bool densify = true;
   bool operator==(const SpecimenSection&) const = default;
 };
 
@@ -114,9 +117,11 @@ struct OedometerSection {
 /// "stop": when a run has settled.
 struct StopSection {
   double kinetic_energy = 1.0e-7;  ///< Kinetic energy below which the run stops (J).
-  /// Alternatively, settled when the unbalanced force ratio (mean net force on touching
-  /// particles over the mean normal force) is below this (-); unset: kinetic energy only.
-  std::optional<double> unbalanced_force;
+  /// And static equilibrium: the unbalanced force ratio (mean net force on touching
+  /// particles over the mean normal force) below this (-). Without it a specimen that
+  /// starts at rest would count as settled before the load has crossed it. null: the
+  /// kinetic energy alone decides.
+  std::optional<double> unbalanced_force = 0.01;
   bool operator==(const StopSection&) const = default;
 };
 

@@ -93,6 +93,7 @@ SpecimenSection readSpecimen(const json& node) {
                ? PackingFill::Original
                : PackingFill::Complete;
   s.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, 9007199254740991LL));
+  s.densify = f.boolean("densify", s.densify);
   f.rejectUnknownKeys();
   return s;
 }
@@ -239,7 +240,8 @@ StopSection readStop(const json& node) {
   JsonFields f(node, "stop");
   StopSection s;
   s.kinetic_energy = f.number("kinetic_energy", s.kinetic_energy, NumberRange::nonNegative(), "J");
-  s.unbalanced_force = f.optionalNumber("unbalanced_force", NumberRange::open(0.0, 1.0), "");
+  if (f.has("unbalanced_force"))
+    s.unbalanced_force = f.optionalNumber("unbalanced_force", NumberRange::open(0.0, 1.0), "");
   f.rejectUnknownKeys();
   return s;
 }

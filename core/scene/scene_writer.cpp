@@ -93,6 +93,7 @@ json sceneToJson(const Scene& scene) {
             {"density", s.density},
             {"arrangement", arrangementName(s.arrangement)},
             {"fill", fillName(s.fill)},
+            {"densify", s.densify},
             {"seed", s.seed}}},
           {"particles", particles},
           {"walls", walls},

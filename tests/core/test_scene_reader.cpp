@@ -34,6 +34,8 @@ class TestSceneReader : public QObject {
     QVERIFY(!s.time.dt.has_value());
     QCOMPARE(s.fabric.min_contacts, 4);
     QVERIFY(!s.oedometer.has_value());
+    QVERIFY(s.specimen.densify);
+    QCOMPARE(s.stop.unbalanced_force.value_or(-1), 0.01);
   }
 
   void readsEverySection() {
@@ -42,7 +44,7 @@ class TestSceneReader : public QObject {
       "gsd": {"points_mm_percent": [[0.5, 0], [1.5, 100]], "intervals": 10},
       "specimen": {"container": {"cylinder": {"diameter": 0.03, "height": 0.02}},
                    "porosity": 0.4, "density": 2600, "arrangement": "discrete",
-                   "fill": "original", "seed": 7},
+                   "fill": "original", "seed": 7, "densify": false},
       "particles": [{"x": [0, 0, 0.01], "radius": 0.001, "v": [0, 0, -1], "fixed": true}],
       "walls": [{"point": [0, 0, 0], "normal": [0, 0, 2]}],
       "contact": {"kn": 1e6, "restitution": 0.5, "tension": true, "mu": 0.3,
@@ -50,7 +52,7 @@ class TestSceneReader : public QObject {
       "gravity": [0, 0, -9.81],
       "time": {"dt": 1e-7, "steps": 1000, "output_every": 1e-5, "dt_check": "warn"},
       "oedometer": {"mode": "velocity", "velocity": 0.01},
-      "stop": {"kinetic_energy": 0},
+      "stop": {"kinetic_energy": 0, "unbalanced_force": null},
       "fabric": {"min_contacts": 3, "relative_threshold": 0.5}
     })");
     QCOMPARE(s.gsd.points[1].diameter, 1.5e-3);
@@ -60,6 +62,8 @@ class TestSceneReader : public QObject {
     QCOMPARE(s.specimen.arrangement, Arrangement::Discrete);
     QCOMPARE(s.specimen.fill, PackingFill::Original);
     QCOMPARE(s.specimen.seed, std::uint64_t{7});
+    QVERIFY(!s.specimen.densify);
+    QVERIFY(!s.stop.unbalanced_force.has_value());  // null: the kinetic energy alone
     QCOMPARE(s.particles.size(), std::size_t{1});
     QCOMPARE(s.particles[0].fixed, true);
     QCOMPARE(s.particles[0].density, 2650.0);
@@ -82,6 +86,8 @@ class TestSceneReader : public QObject {
     s.oedometer = OedometerSection{};
     s.contact.wall.mu = 0.2;
     s.time.dt = 3e-8;
+    s.specimen.densify = false;
+    s.stop.unbalanced_force.reset();
     const Scene back = parseScene(dumpScene(s));
     // Grading diameters go through mm in the file: compare those to rounding.
     QCOMPARE(back.gsd.points.size(), s.gsd.points.size());

@@ -26,11 +26,15 @@ Case preset(const char* file, double edge) {
   return {makeGsdReport(scene.gsd, scene.specimen), scene.specimen.container};
 }
 
-PackingResult pack(const Case& c, Arrangement a, PackingFill f, std::uint64_t seed = 1) {
+// The placement rules are checked on the column as grown (densify off); the densified
+// specimen has its own test.
+PackingResult pack(const Case& c, Arrangement a, PackingFill f, std::uint64_t seed = 1,
+                   bool densify = false) {
   PackingOptions o;
   o.arrangement = a;
   o.fill = f;
   o.seed = seed;
+  o.densify = densify;
   return packSpecimen(c.gsd.list, c.container, 2650.0, o);
 }
 
@@ -175,6 +179,80 @@ class TestSequentialPacking : public QObject {
                               .arg(rl.measures.size_distance_correlation)
                               .arg(rd.measures.size_distance_correlation)));
     }
+  }
+
+  void densifiedColumnIsDenserAndKeepsItsArrangement_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<double>("edge");
+    QTest::newRow("NG Cu 2.0") << "ng-cu2.0.json" << 0.007;
+    QTest::newRow("WG Cu 3.5") << "wg-cu3.5.json" << 0.006;
+  }
+  void densifiedColumnIsDenserAndKeepsItsArrangement() {
+    QFETCH(QString, file);
+    QFETCH(double, edge);
+    const Case c = preset(file.toUtf8().constData(), edge);
+    double correlation[2] = {0, 0};
+    for (Arrangement a : {Arrangement::LayerWise, Arrangement::Discrete}) {
+      const PackingResult grown = pack(c, a, PackingFill::Complete, 1, false);
+      const PackingResult dense = pack(c, a, PackingFill::Complete, 1, true);
+      PackingOptions o;
+      o.arrangement = a;
+      const PackingReport before = makePackingReport(grown, c.container, 0.35, o);
+      const PackingReport after = makePackingReport(dense, c.container, 0.35, o);
+      QCOMPARE(dense.particles.size(), grown.particles.size());
+      // Only a column that grew taller than the container is densified.
+      QCOMPARE(dense.densification.applied, grown.column.taller_than_container);
+      if (!dense.densification.applied) {
+        QVERIFY(dense.particles == grown.particles);
+        continue;
+      }
+      const ColumnDensification& d = dense.densification;
+      QVERIFY(d.height_after < d.height_before);
+      QVERIFY(d.height_after >= c.container.extent().z() * (1 - 1e-9));
+      QVERIFY2(after.measures.porosity < before.measures.porosity - 0.01,
+               qPrintable(QString("%1 -> %2, jammed %3, %4 -> %5 m")
+                              .arg(before.measures.porosity)
+                              .arg(after.measures.porosity)
+                              .arg(d.jammed)
+                              .arg(d.height_before)
+                              .arg(d.height_after)));
+      // Not jammed: the container height and so the target porosity are reached.
+      if (!d.jammed) QVERIFY(std::abs(after.measures.porosity - 0.35) <= 0.01);
+      // Grains end touching or nearly so, well inside the allowed overlap.
+      QVERIFY2(worstOverlap(dense.particles) < 1e-3,
+               qPrintable(QString::number(worstOverlap(dense.particles))));
+      const Container occupied = specimenContainer(dense, c.container);
+      for (std::size_t i = 0; i < dense.particles.size(); ++i) {
+        QVERIFY(occupied.containsSphere(dense.particles.position[i], dense.particles.radius[i],
+                                        1e-9 * dense.particles.radius[i]));
+      }
+      // Grains move only locally: the size-distance correlation barely changes.
+      QVERIFY2(std::abs(after.measures.size_distance_correlation -
+                        before.measures.size_distance_correlation) < 0.1,
+               qPrintable(QString("%1 -> %2")
+                              .arg(before.measures.size_distance_correlation)
+                              .arg(after.measures.size_distance_correlation)));
+      correlation[a == Arrangement::Discrete] = after.measures.size_distance_correlation;
+      // Deterministic.
+      if (a == Arrangement::LayerWise)
+        QVERIFY(pack(c, a, PackingFill::Complete, 1, true).particles == dense.particles);
+    }
+    if (correlation[0] != 0 && correlation[1] != 0) QVERIFY(correlation[0] < correlation[1] - 0.1);
+  }
+
+  void cancelStopsTheDensification() {
+    const Case c = preset("ng-cu2.0.json", 0.008);
+    PackingOptions o;
+    std::atomic<bool> cancel{false};
+    o.cancel = &cancel;
+    bool densifying = false;
+    o.densifying = [&](double) {
+      densifying = true;
+      cancel = true;
+    };
+    const PackingResult r = packSpecimen(c.gsd.list, c.container, 2650, o);
+    QVERIFY(densifying);
+    QVERIFY(r.cancelled && r.densification.cancelled);
   }
 
   void progressIsReportedAndCancelStops() {
