@@ -42,6 +42,8 @@ soilfabric_add_qtest(test_compaction SOURCES validation/test_compaction.cpp
   LIBS soilfabric_core LABELS validation)
 soilfabric_add_qtest(test_dem_contact SOURCES validation/test_dem_contact.cpp
   LIBS soilfabric_core LABELS validation)
+soilfabric_add_qtest(test_stability SOURCES stress/test_stability.cpp
+  LIBS soilfabric_core LABELS stress)
 soilfabric_add_qtest(test_cli SOURCES app/test_cli.cpp
   LIBS soilfabric_core LABELS unit regression)
 add_dependencies(test_cli soilfabric-cli)

@@ -191,7 +191,14 @@ class TestCli : public QObject {
 
   void packIsDeterministicAndStoresItsFigures() {
     QTemporaryDir dir;
-    const QString scene = SOILFABRIC_SOURCE_DIR "/resources/scenes/default.json";
+    // The default scene in a 10 mm box (1161 grains, densified in a few seconds).
+    QFile base(SOILFABRIC_SOURCE_DIR "/resources/scenes/default.json");
+    QVERIFY(base.open(QIODevice::ReadOnly));
+    QJsonObject root = QJsonDocument::fromJson(base.readAll()).object();
+    QJsonObject specimen = root["specimen"].toObject();
+    specimen["container"] = QJsonObject{{"box", QJsonArray{0.01, 0.01, 0.01}}};
+    root["specimen"] = specimen;
+    const QString scene = writeFile(dir, "scene.json", QJsonDocument(root).toJson());
     const CliResult a = runCli({"pack", scene, "--out", dir.filePath("a.h5"), "--json"});
     const CliResult b = runCli({"pack", scene, "--out", dir.filePath("b.h5")});
     QVERIFY2(a.exit_code == 0 && b.exit_code == 0, qPrintable(a.err + b.err));
@@ -204,6 +211,8 @@ class TestCli : public QObject {
       QVERIFY2(o.contains(key), key);
     }
     QVERIFY(b.out.contains("Placed:"));
+    QVERIFY(b.out.contains("Densified:"));
+    QVERIFY(o["densification"].toObject()["applied"].toBool());
     QCOMPARE(runCli({"pack", scene}).exit_code, 2);  // --out is required
   }
 

@@ -25,6 +25,7 @@
 #include "replay_panel.hpp"
 #include "results_panel.hpp"
 #include "scene/scene_reader.hpp"
+#include "scene/scene_writer.hpp"
 #include "scene_panel.hpp"
 #include "vtk_view.hpp"
 
@@ -227,7 +228,17 @@ class TestMainWindow : public QObject {
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    // The default scene's compaction takes minutes: long enough to pause and stop.
+    // The default scene as grown (not densified) packs in a second and its compaction
+    // takes minutes: long enough to pause and stop.
+    Scene loose = loadScene(SOILFABRIC_SOURCE_DIR "/resources/scenes/default.json");
+    loose.specimen.densify = false;
+    QTemporaryDir dir;
+    QFile file(dir.filePath("loose.json"));
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QByteArray::fromStdString(dumpScene(loose)));
+    file.close();
+    QString error;
+    QVERIFY2(w.openScene(file.fileName(), &error), qPrintable(error));
     QSignalSpy finished(&w, &MainWindow::jobFinished);
     QVERIFY(w.startJob(ui::PipelineJob::RunAll));
     QTRY_VERIFY_WITH_TIMEOUT(w.stageLabel()->text() == "compaction", 60000);
