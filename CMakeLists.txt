@@ -16,6 +16,7 @@ option(SOILFABRIC_BUILD_GUI "Build the Qt 6 desktop application and its tests" O
 option(SOILFABRIC_BUILD_TESTS "Build the test suite" ON)
 option(SOILFABRIC_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(SOILFABRIC_WERROR "Treat compiler warnings as errors" OFF)
+option(SOILFABRIC_BUILD_FUZZ "Build the libFuzzer targets under fuzz/ (needs clang)" OFF)
 
 # One place for the warning set; every target links it.
 add_library(soilfabric_warnings INTERFACE)
@@ -47,6 +48,10 @@ endif()
 add_subdirectory(app)
 if(SOILFABRIC_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(SOILFABRIC_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(SOILFABRIC_BUILD_TESTS)

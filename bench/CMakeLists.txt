@@ -19,3 +19,7 @@ if(SOILFABRIC_BUILD_GUI)
   set_target_properties(bench_gui PROPERTIES AUTOMOC ON)
   target_link_libraries(bench_gui PRIVATE soilfabric_ui Qt6::Test soilfabric_warnings)
 endif()
+
+add_executable(bench_accuracy bench_accuracy.cpp)
+soilfabric_use_osmesa(bench_accuracy)
+target_link_libraries(bench_accuracy PRIVATE soilfabric_cli_commands soilfabric_warnings)

@@ -44,6 +44,9 @@ soilfabric_add_qtest(test_dem_contact SOURCES validation/test_dem_contact.cpp
   LIBS soilfabric_core LABELS validation)
 soilfabric_add_qtest(test_stability SOURCES stress/test_stability.cpp
   LIBS soilfabric_core LABELS stress)
+soilfabric_add_qtest(test_crash_safety SOURCES app/test_crash_safety.cpp
+  LIBS soilfabric_core LABELS stress)
+add_dependencies(test_crash_safety soilfabric-cli)
 soilfabric_add_qtest(test_cli SOURCES app/test_cli.cpp
   LIBS soilfabric_core LABELS unit regression)
 add_dependencies(test_cli soilfabric-cli)

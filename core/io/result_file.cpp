@@ -110,10 +110,17 @@ GsdReport readGsd(hid_t file, const std::string& context) {
   ParticleList list;
   list.solid_mass = hdf5::readDoubleAttribute(group.get(), "solid_mass", where);
   list.unrealised_mass = hdf5::readDoubleAttribute(group.get(), "unrealised_mass", where);
+  // A count beyond any specimen (2^40, about 1e12 particles) is corruption, and summing
+  // such counts would overflow (found by fuzz/fuzz_result_file).
+  constexpr std::int64_t kMaxCount = std::int64_t{1} << 40;
   for (std::size_t i = 0; i < n; ++i) {
-    if (count[i] < 0 || !(d_rep[i] > 0.0) || !std::isfinite(realised[i])) {
+    const bool finite = std::isfinite(d_begin[i]) && std::isfinite(d_end[i]) &&
+                        std::isfinite(fraction[i]) && std::isfinite(particle_mass[i]) &&
+                        std::isfinite(asked[i]) && std::isfinite(realised[i]);
+    if (count[i] < 0 || count[i] > kMaxCount || !(d_rep[i] > 0.0) || !finite) {
       throw InputError(twhere + ": row " + std::to_string(i) +
-                       " is impossible (negative count or size)");
+                       " is impossible (count outside 0..2^40, size not > 0, or a value not "
+                       "finite)");
     }
     IntervalCount c;
     c.interval = {static_cast<int>(i), d_begin[i], d_end[i], d_rep[i], fraction[i]};

@@ -105,7 +105,7 @@ struct OedometerSection {
   std::vector<double> stages;
   std::optional<double> velocity;  ///< Piston speed in velocity mode (m/s, > 0 compresses).
   double tolerance = 0.01;         ///< Stress held when within this fraction of the target (-).
-  double servo_gain = 0.2;         ///< Fraction of the load error the servo corrects per step (-).
+  double servo_gain = 0.5;         ///< Fraction of the load error the servo corrects per step (-).
   double max_velocity = 0.2;       ///< Speed limit of the servo-driven piston (m/s).
   /// The stress levels in order: `stages`, or `stress` alone.
   std::vector<double> stressLevels() const {

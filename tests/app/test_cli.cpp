@@ -58,8 +58,6 @@ QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArra
   return path;
 }
 
-// About 40 grains of 1.5-2.5 mm in a 6 mm box, strongly damped so that it settles in a
-// fraction of a second of computing.
 // A 41-grain scene that settles in seconds (shared with the GUI tests).
 QByteArray smallScene() {
   QFile f(SOILFABRIC_SOURCE_DIR "/tests/data/small_scene.json");

@@ -154,6 +154,16 @@ class TestResultFile : public QObject {
     }
   }
 
+  void fuzzFindingsAreRefused() {
+    // Inputs found by fuzz/fuzz_result_file, kept as regressions: each must be refused with
+    // a message (the release build does not trap UB, so the check is on the outcome).
+    // result_file-count-overflow.h5: interval counts near 2^62 whose sum overflowed.
+    const QString bad =
+        SOILFABRIC_SOURCE_DIR "/tests/data/fuzz-regressions/result_file-count-overflow.h5";
+    QVERIFY(QFile::exists(bad));
+    QVERIFY2(readError(bad).contains("impossible"), qPrintable(readError(bad)));
+  }
+
   void notHdf5AndWrongFormatAreRejected() {
     QTemporaryDir dir;
     const QString text = dir.filePath("text.h5");
