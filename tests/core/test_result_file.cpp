@@ -161,7 +161,11 @@ class TestResultFile : public QObject {
     const QString bad =
         SOILFABRIC_SOURCE_DIR "/tests/data/fuzz-regressions/result_file-count-overflow.h5";
     QVERIFY(QFile::exists(bad));
-    QVERIFY2(readError(bad).contains("impossible"), qPrintable(readError(bad)));
+    // Refused where the damage is, before the counts are summed (without the check the
+    // overflowing sum passed and the file was refused only later, for another dataset).
+    const QString message = readError(bad);
+    QVERIFY2(message.contains("/gsd/intervals") && message.contains("impossible"),
+             qPrintable(message));
   }
 
   void notHdf5AndWrongFormatAreRejected() {
