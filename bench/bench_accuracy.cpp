@@ -22,6 +22,7 @@
 #include "offscreen/chart_image.hpp"
 #include "pipeline/pipeline_stages.hpp"
 #include "scene/scene_reader.hpp"
+#include "study/study.hpp"
 
 using namespace soilfabric;
 
@@ -118,18 +119,8 @@ Errors errorsOf(const Outcome& o, const Outcome& ref) {
   return e;
 }
 
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-double spread(const std::vector<double>& v) {  // sample standard deviation
-  if (v.size() < 2) return 0.0;
-  const double m = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
+double mean(const std::vector<double>& v) { return study::spreadOf(v).mean; }
+double spread(const std::vector<double>& v) { return study::spreadOf(v).sd; }
 
 }  // namespace
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "dem/container_walls.hpp"
 #include "dem/simulation.hpp"
@@ -25,14 +24,10 @@ struct Relaxation {
   double settle_distance = 0.0;  // m: the wall is at its goal when this close
 };
 
-double grainMass(const ParticleSet& ps, std::size_t i) {
-  return 4.0 / 3.0 * std::numbers::pi * std::pow(ps.radius[i], 3) * ps.density[i];
-}
-
 Relaxation relaxationFor(const ParticleSet& ps) {
   double r_sum = 0.0, m_sum = 0.0, m_min = std::numeric_limits<double>::max();
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double m = grainMass(ps, i);
+    const double m = ps.mass(i);
     r_sum += ps.radius[i];
     m_sum += m;
     m_min = std::min(m_min, m);
