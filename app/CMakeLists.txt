@@ -5,7 +5,9 @@ add_library(soilfabric_cli_commands STATIC
   cli/scene_source.cpp
   cli/command_analyse.cpp
   cli/command_compact.cpp
+  cli/command_export.cpp
   cli/command_gsd.cpp
+  cli/command_import.cpp
   cli/command_pack.cpp
   cli/command_simulate.cpp
   cli/progress.cpp

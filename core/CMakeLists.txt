@@ -44,6 +44,9 @@ add_library(soilfabric_core STATIC
   io/gsd_json.cpp
   io/fabric_report_json.cpp
   io/packing_json.cpp
+  io/lammps_deck.cpp
+  io/lammps_dump.cpp
+  io/lammps_import.cpp
   model/contact_set.cpp
   model/particle_set.cpp
   oedometer/compaction.cpp

@@ -30,6 +30,8 @@ soilfabric_add_qtest(test_scene_reader SOURCES core/test_scene_reader.cpp
   LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_result_file SOURCES core/test_result_file.cpp
   LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_lammps_io SOURCES core/test_lammps_io.cpp
+  LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_trilateration SOURCES core/test_trilateration.cpp
   LIBS soilfabric_core LABELS unit validation)
 soilfabric_add_qtest(test_sequential_packing SOURCES core/test_sequential_packing.cpp
@@ -50,6 +52,11 @@ add_dependencies(test_crash_safety soilfabric-cli)
 soilfabric_add_qtest(test_cli SOURCES app/test_cli.cpp
   LIBS soilfabric_core LABELS unit regression)
 add_dependencies(test_cli soilfabric-cli)
+# Runs Debian's lmp (package lammps, installed by packaging/run-tests.sh); exit 77 = skipped.
+soilfabric_add_qtest(test_lammps_round_trip SOURCES app/test_lammps_round_trip.cpp
+  LIBS soilfabric_core LABELS validation)
+add_dependencies(test_lammps_round_trip soilfabric-cli)
+set_tests_properties(test_lammps_round_trip PROPERTIES SKIP_RETURN_CODE 77)
 soilfabric_add_qtest(test_render_info SOURCES render/test_render_info.cpp
   LIBS soilfabric_render LABELS render)
 soilfabric_add_qtest(test_scene_content SOURCES render/test_scene_content.cpp

@@ -98,6 +98,31 @@ const std::vector<Command>& commands() {
        "                             keep particles within W/2 of C (default a quarter of\n"
        "                             the specimen)\n",
        runSnapshotCommand},
+      {"export", "CSV tables, or a LAMMPS data file and deck for runs on a cluster",
+       "usage: soilfabric-cli export [SCENE] --in FILE.h5 [--lammps DIR] [--csv DIR]\n"
+       "  --lammps DIR  FILE.h5 must be a packed specimen. Writes DIR/specimen.data (LAMMPS\n"
+       "                data file, atom_style sphere, type = size interval + 1),\n"
+       "                DIR/in.oedometer (the oedometric compaction of SCENE, or of the\n"
+       "                specimen's own scene, with pair gran/hooke/history, the six cell\n"
+       "                walls, the stress servo and the settling check), a copy of FILE.h5\n"
+       "                and a manifest. Run it with `lmp -in in.oedometer` or\n"
+       "                `mpirun -np N lmp -in in.oedometer` inside DIR (`-var steps N` caps\n"
+       "                the run, `-var frames 0` skips the dumps at output times), then\n"
+       "                `soilfabric-cli import --lammps DIR`. What LAMMPS cannot reproduce\n"
+       "                (rolling resistance) is printed: docs/lammps.md.\n"
+       "  --csv DIR     DIR/particles.csv, and contacts.csv and time_series.csv when FILE.h5\n"
+       "                holds them\n",
+       runExportCommand},
+      {"import", "a LAMMPS run of an exported deck, back as a state file for analyse",
+       "usage: soilfabric-cli import --lammps DIR --out STATE.h5 [--csv DIR2]\n"
+       "                             [--atoms FILE.dump --contacts FILE.dump]\n"
+       "  Reads the final dumps the exported deck wrote in DIR (or the given dump files,\n"
+       "  e.g. a frame of DIR/dumps), the specimen copy and the manifest, and writes a\n"
+       "  state file as `compact` does: particles, grain and wall contacts with their\n"
+       "  forces, walls and the time series of DIR/series.txt. `analyse --in STATE.h5`\n"
+       "  then classifies it.\n"
+       "  --csv DIR2  also DIR2/particles.csv, contacts.csv and time_series.csv\n",
+       runImportCommand},
       {"study", "the original study: presets x arrangements x fills x seeds, tables and figures",
        "usage: soilfabric-cli study [--out DIR] [--seeds N] [--scale S] [--presets LIST]\n"
        "                            [--arrangements LIST] [--fills LIST] [--t-end T]\n"

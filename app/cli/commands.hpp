@@ -12,7 +12,9 @@ using Args = std::vector<std::string>;
 
 int runAnalyseCommand(const Args& args);
 int runCompactCommand(const Args& args);
+int runExportCommand(const Args& args);
 int runGsdCommand(const Args& args);
+int runImportCommand(const Args& args);
 int runPackCommand(const Args& args);
 int runRunCommand(const Args& args);
 int runSimulateCommand(const Args& args);

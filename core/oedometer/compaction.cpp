@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "common/error.hpp"
@@ -15,12 +16,10 @@ namespace soilfabric::oedometer {
 
 namespace {
 
-// Settling is checked this often (steps, at most): often enough that a settled run stops
-// within a fraction of an output interval, rarely enough that the O(N) check is cheap.
-constexpr std::int64_t kCheckEvery = 200;
-// A stage ends only when its conditions hold at this many checks in a row, so a passing
-// instant of calm in a still-moving specimen does not end it.
-constexpr int kSettledChecks = 5;
+// Settling is checked every kSettlingCheckEvery steps: often enough that a settled run
+// stops within a fraction of an output interval, rarely enough that the O(N) check is
+// cheap. kSettledChecks in a row, so a passing instant of calm does not end a stage.
+constexpr std::int64_t kCheckEvery = kSettlingCheckEvery;
 // The cancel flag is polled this often (steps): a stop from the GUI takes effect within a
 // few tens of milliseconds even for large specimens.
 constexpr std::int64_t kCancelEvery = 50;
@@ -30,24 +29,12 @@ constexpr auto kProgressInterval = std::chrono::milliseconds(50);
 class Cell {
  public:
   Cell(const ParticleSet& specimen, const Container& container) {
-    if (container.shape() != Container::Shape::Box) {
-      throw InputError::field("specimen.container", container.describe(),
-                              "must be a box for the oedometer: the DEM engine has plane walls "
-                              "only (cylinder cells are not supported yet)");
-    }
-    // The container's walls, moved out where a grain pokes through (the packing allows a
-    // small tolerance), and the piston lowered onto the highest grain.
-    lo_ = -0.5 * container.extent();
-    hi_ = 0.5 * container.extent();
-    double top = -std::numeric_limits<double>::max();
+    const CellBounds bounds = cellBounds(specimen, container);
+    lo_ = bounds.lo;
+    hi_ = bounds.hi;
     for (std::size_t i = 0; i < specimen.size(); ++i) {
-      const Vec3 r = Vec3::Constant(specimen.radius[i]);
-      lo_ = lo_.cwiseMin(specimen.position[i] - r);
-      hi_ = hi_.cwiseMax(specimen.position[i] + r);
-      top = std::max(top, specimen.position[i].z() + specimen.radius[i]);
       solid_volume_ += 4.0 / 3.0 * std::numbers::pi * std::pow(specimen.radius[i], 3);
     }
-    hi_.z() = top;
     height0_ = hi_.z() - lo_.z();
   }
 
@@ -107,6 +94,24 @@ void appendSample(TimeSeries& s, const dem::Simulation& sim, const Cell& cell, i
 }
 
 }  // namespace
+
+CellBounds cellBounds(const ParticleSet& specimen, const Container& container) {
+  if (container.shape() != Container::Shape::Box) {
+    throw InputError::field("specimen.container", container.describe(),
+                            "must be a box for the oedometer: the DEM engine has plane walls "
+                            "only (cylinder cells are not supported yet)");
+  }
+  CellBounds b{-0.5 * container.extent(), 0.5 * container.extent()};
+  double top = -std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < specimen.size(); ++i) {
+    const Vec3 r = Vec3::Constant(specimen.radius[i]);
+    b.lo = b.lo.cwiseMin(specimen.position[i] - r);
+    b.hi = b.hi.cwiseMax(specimen.position[i] + r);
+    top = std::max(top, specimen.position[i].z() + specimen.radius[i]);
+  }
+  b.hi.z() = top;
+  return b;
+}
 
 const char* compactionEndName(CompactionEnd end) {
   switch (end) {

@@ -9,6 +9,7 @@
 /// last stage, or at the time limit (time.t_end or time.steps) as a safety net.
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +25,20 @@ namespace soilfabric::oedometer {
 /// Wall order of the cell, as in dem::containerWalls: -x, +x, -y, +y, base, piston.
 inline constexpr std::size_t kBaseWall = 4;
 inline constexpr std::size_t kPistonWall = 5;
+
+/// Settling is checked every this many steps (at most); a stage ends when its conditions
+/// hold at kSettledChecks checks in a row. Exported decks (io/lammps_deck.hpp) use the same.
+inline constexpr std::int64_t kSettlingCheckEvery = 200;
+inline constexpr int kSettledChecks = 5;
+
+/// The rigid box cell of a specimen (m): the container's walls, moved out where a grain
+/// pokes through (the packing allows a small tolerance), the piston (hi.z) on the highest
+/// grain. Throws InputError for a container that is not a box.
+struct CellBounds {
+  Vec3 lo = Vec3::Zero();
+  Vec3 hi = Vec3::Zero();
+};
+CellBounds cellBounds(const ParticleSet& specimen, const Container& container);
 
 /// Why a compaction ended.
 enum class CompactionEnd {

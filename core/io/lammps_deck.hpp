@@ -1,0 +1,48 @@
+#pragma once
+/// \file
+/// LAMMPS export (docs/lammps.md): a packed specimen as a LAMMPS data file plus an input
+/// deck that runs the scene's oedometric compaction with pair gran/hooke/history, for runs
+/// on a cluster (`lmp -in in.oedometer`, `mpirun -np N lmp -in in.oedometer`). The deck
+/// writes dumps that io/lammps_import.hpp reads back for the PF analysis.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "io/result_file.hpp"
+#include "scene/scene.hpp"
+
+namespace soilfabric {
+
+/// File names inside an export directory.
+inline constexpr const char* kLammpsDataFile = "specimen.data";
+inline constexpr const char* kLammpsDeckFile = "in.oedometer";
+inline constexpr const char* kLammpsSpecimenFile = "specimen.h5";  ///< Copy of the input.
+inline constexpr const char* kLammpsManifestFile = "soilfabric-lammps.json";
+inline constexpr const char* kLammpsFinalAtomsFile = "final-atoms.dump";
+inline constexpr const char* kLammpsFinalContactsFile = "final-contacts.dump";
+inline constexpr const char* kLammpsEndFile = "lammps-end.txt";
+inline constexpr const char* kLammpsSeriesFile = "series.txt";
+/// Format tag of the manifest.
+inline constexpr const char* kLammpsManifestFormat = "soilfabric-lammps/1";
+
+/// What an export wrote and what the deck will do.
+struct LammpsExport {
+  std::size_t particles = 0;  ///< Grains in the data file (the piston marker not counted).
+  double dt = 0.0;            ///< Time step of the deck (s), as SoilFabric would choose.
+  std::int64_t steps = 0;     ///< Default step cap of the deck (`-var steps N` overrides).
+  /// Parts of the scene LAMMPS's gran/hooke/history cannot reproduce, one sentence each
+  /// (rolling resistance, restitution-based damping, wall tension): the deck runs
+  /// without them.
+  std::vector<std::string> differences;
+};
+
+/// Writes kLammpsDataFile, kLammpsDeckFile, kLammpsSpecimenFile and kLammpsManifestFile
+/// into `dir` (created if missing; existing files of these names are replaced, each
+/// atomically). `specimen` must be a packed specimen, `scene` its scene (with an
+/// oedometer in stress or velocity mode and a box container). Throws InputError for what
+/// the deck cannot express (a cylinder cell, fixed particles, an empty specimen) and Error
+/// on I/O failure.
+LammpsExport exportLammps(const ResultFile& specimen, const Scene& scene, const std::string& dir);
+
+}  // namespace soilfabric
