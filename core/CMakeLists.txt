@@ -36,8 +36,10 @@ add_library(soilfabric_core STATIC
   gsd/particle_list.cpp
   gsd/gsd_report.cpp
   io/atomic_file.cpp
+  io/checkpoint_file.cpp
   io/hdf5_file.cpp
   io/result_file.cpp
+  io/result_groups.cpp
   io/result_frame.cpp
   io/xdmf_file.cpp
   io/csv_export.cpp

@@ -42,6 +42,9 @@ soilfabric_add_qtest(test_study SOURCES core/test_study.cpp
   LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_compaction SOURCES validation/test_compaction.cpp
   LIBS soilfabric_core LABELS validation)
+soilfabric_add_qtest(test_restart SOURCES validation/test_restart.cpp
+  LIBS soilfabric_core LABELS validation regression)
+add_dependencies(test_restart soilfabric-cli)
 soilfabric_add_qtest(test_dem_contact SOURCES validation/test_dem_contact.cpp
   LIBS soilfabric_core LABELS validation)
 soilfabric_add_qtest(test_stability SOURCES stress/test_stability.cpp

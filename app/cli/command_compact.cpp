@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
@@ -11,7 +12,8 @@
 namespace soilfabric::cli {
 
 int runCompactCommand(const Args& args) {
-  const Arguments a(args, {"compact", {"--in", "--out", "--csv"}, {}, 1});
+  const Arguments a(
+      args, {"compact", {"--in", "--out", "--csv", "--checkpoint", "--checkpoint-every"}, {}, 1});
   const std::string in = a.required("--in");
   const std::string out = a.required("--out");
   const ResultFile specimen = readResultFile(in);
@@ -22,8 +24,19 @@ int runCompactCommand(const Args& args) {
   const Scene scene = a.positionals().empty()
                           ? parseScene(specimen.scene_json, in + " (scene_json)")
                           : loadSceneArgument(a.positionals()).scene;
-  const ResultFile state = compactSpecimen(scene, specimen);
+  CheckpointOptions checkpoints;
+  checkpoints.path = a.value("--checkpoint");
+  if (const auto every = a.number("--checkpoint-every", 0.0, false, "seconds >= 0")) {
+    if (!checkpoints.path) {
+      throw InputError::field("--checkpoint-every", a.value("--checkpoint-every").value(),
+                              "needs --checkpoint FILE");
+    }
+    checkpoints.every_seconds = *every;
+  }
+  const ResultFile state = compactSpecimen(scene, specimen, checkpoints);
   writeState(state, out, a.value("--csv"));
+  // A finished run needs no checkpoint; a stale one would only confuse the next run.
+  if (checkpoints.path) std::filesystem::remove(*checkpoints.path);
   printCompactionSummary(state, stdout);
   return state.compaction_end == "settled" ? 0 : 1;
 }

@@ -23,6 +23,7 @@ const std::vector<Command>& commands() {
        runPackCommand},
       {"compact", "oedometric DEM compaction of a packed specimen",
        "usage: soilfabric-cli compact [SCENE] --in SPECIMEN.h5 --out STATE.h5 [--csv DIR]\n"
+       "                              [--checkpoint CK.h5 [--checkpoint-every S]]\n"
        "  Compacts the specimen in a rigid box cell (fixed base and side walls) with the\n"
        "  top wall as a piston: oedometer.mode \"stress\" servo-controls it to each stress of\n"
        "  oedometer.stages (or oedometer.stress), \"velocity\" drives it at\n"
@@ -31,6 +32,12 @@ const std::vector<Command>& commands() {
        "  stop.kinetic_energy; time.t_end (or time.steps) is the safety limit.\n"
        "  SCENE      scene file; the scene stored in SPECIMEN.h5 when omitted\n"
        "  --csv DIR  also write DIR/particles.csv, contacts.csv and time_series.csv\n"
+       "  --checkpoint CK.h5     resume from CK.h5 if it exists (same scene and specimen),\n"
+       "                         and keep CK.h5 up to date while running; removed once\n"
+       "                         STATE.h5 is written. A resumed run ends with the same\n"
+       "                         bytes as one never stopped.\n"
+       "  --checkpoint-every S   seconds of wall-clock between checkpoints (default 300;\n"
+       "                         0: at every settling check, every 200 steps)\n"
        "  Exit code 1 (STATE.h5 still written) when the run hit the time limit unsettled.\n",
        runCompactCommand},
       {"analyse", "primary fabric / loose particles of a compacted state",

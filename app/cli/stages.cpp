@@ -1,15 +1,18 @@
 #include "cli/stages.hpp"
 
+#include <chrono>
 #include <filesystem>
 
 #include "cli/progress.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/csv_export.hpp"
 #include "io/fabric_report_json.hpp"
 #include "io/packing_json.hpp"
 #include "io/result_file.hpp"
+#include "scene/scene_writer.hpp"
 
 namespace soilfabric::cli {
 
@@ -53,6 +56,23 @@ void writeSpecimen(const PackedSpecimen& specimen, const std::string& path,
 }
 
 ResultFile compactSpecimen(const Scene& scene, const ResultFile& specimen) {
+  return compactSpecimen(scene, specimen, CheckpointOptions{});
+}
+
+ResultFile compactSpecimen(const Scene& scene, const ResultFile& specimen,
+                           const CheckpointOptions& checkpoints) {
+  std::optional<CheckpointFile> resume;
+  const std::string scene_json = dumpScene(scene);
+  if (checkpoints.path && std::filesystem::exists(*checkpoints.path)) {
+    resume = readCheckpointFile(*checkpoints.path);
+    if (resume->scene_json != scene_json) {
+      throw InputError::field("--checkpoint", *checkpoints.path,
+                              "was taken with another scene; remove it to start afresh");
+    }
+    std::fprintf(stderr, "compact: resuming from %s at t = %s s (step %lld)\n",
+                 checkpoints.path->c_str(), formatShort(resume->state.simulation.time).c_str(),
+                 static_cast<long long>(resume->state.simulation.steps));
+  }
   Progress progress("compact");
   oedometer::CompactionControl control;
   control.progress = [&progress](const oedometer::CompactionProgress& p) {
@@ -62,8 +82,20 @@ ResultFile compactSpecimen(const Scene& scene, const ResultFile& specimen) {
                                     formatShort(p.target_stress) + " Pa, kinetic energy " +
                                     formatShort(p.kinetic_energy) + " J");
   };
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  if (checkpoints.path) {
+    control.checkpoint_due = [&] {
+      return std::chrono::steady_clock::now() - last_checkpoint >=
+             std::chrono::duration<double>(checkpoints.every_seconds);
+    };
+    control.checkpoint = [&](const oedometer::CompactionCheckpoint& c) {
+      writeCheckpointFile(*checkpoints.path, {scene_json, c});
+      last_checkpoint = std::chrono::steady_clock::now();
+    };
+  }
   std::fprintf(stderr, "compact: %zu particles\n", specimen.particles.size());
-  pipeline::CompactedState run = pipeline::compactSpecimen(scene, specimen, control);
+  pipeline::CompactedState run =
+      pipeline::compactSpecimen(scene, specimen, control, resume ? &resume->state : nullptr);
   progress.finish(std::to_string(run.steps) + " steps of " + formatShort(run.dt) + " s (" +
                   (run.dt_automatic ? "auto" : "given") + ", stable limit " +
                   formatShort(run.stable_limit) + " s)");

@@ -32,6 +32,16 @@ void writeSpecimen(const PackedSpecimen& specimen, const std::string& path,
 /// report on, plus the final state, contacts, walls and time series.
 ResultFile compactSpecimen(const Scene& scene, const ResultFile& specimen);
 
+/// Checkpointing of a compaction: with a path, the run resumes from the checkpoint there
+/// if there is one (of the same scene), and writes one every `every_seconds` of
+/// wall-clock time while it runs.
+struct CheckpointOptions {
+  std::optional<std::string> path;
+  double every_seconds = 300.0;
+};
+ResultFile compactSpecimen(const Scene& scene, const ResultFile& specimen,
+                           const CheckpointOptions& checkpoints);
+
 /// The compaction figures (end reason, stresses, K0, porosity) as a few lines.
 void printCompactionSummary(const ResultFile& state, std::FILE* to);
 

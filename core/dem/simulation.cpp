@@ -111,6 +111,98 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
     if (walls_[w].servo) checkServo(*walls_[w].servo, w);
   }
   orderByCell();
+  setUpParticles();
+  buildNeighbourList();
+  computeForces();
+  driveServoWalls();
+  energy_start_ = totalEnergy();
+}
+
+Simulation::Simulation(const SimulationCheckpoint& c, const SimulationSettings& s)
+    : settings_(s), p_(c.particles), id_of_(c.id_of), walls_(c.walls) {
+  const std::size_t n = p_.size(), slots = n * walls_.size(), m = c.pair_i.size();
+  const bool fits = p_.consistent() && id_of_.size() == n && c.force.size() == n &&
+                    c.torque.size() == n && c.wall_force.size() == walls_.size() &&
+                    c.pair_j.size() == m && c.shear.size() == m && c.rolling.size() == m &&
+                    c.wall_shear.size() == slots && c.wall_rolling.size() == slots &&
+                    c.built_at.size() == n && s.dt > 0.0;
+  if (!fits) throw InputError("checkpoint: its arrays do not fit together (a damaged file?)");
+  for (std::size_t k = 0; k < m; ++k) {
+    if (c.pair_i[k] < 0 || c.pair_j[k] < 0 || static_cast<std::size_t>(c.pair_i[k]) >= n ||
+        static_cast<std::size_t>(c.pair_j[k]) >= n) {
+      throw InputError("checkpoint: neighbour pair " + std::to_string(k) + " names particle " +
+                       std::to_string(std::max(c.pair_i[k], c.pair_j[k])) + " of " +
+                       std::to_string(n));
+    }
+  }
+  setUpParticles();
+  force_ = c.force;
+  torque_ = c.torque;
+  wall_force_ = c.wall_force;
+  pairs_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) pairs_[k] = {c.pair_i[k], c.pair_j[k]};
+  shear_ = c.shear;
+  rolling_ = c.rolling;
+  wall_shear_ = c.wall_shear;
+  wall_rolling_ = c.wall_rolling;
+  built_at_ = c.built_at;
+  deriveListArrays();
+  energy_start_ = c.energy_start;
+  wall_work_ = c.wall_work;
+  wall_work_gross_ = c.wall_work_gross;
+  time_ = c.time;
+  steps_ = c.steps;
+}
+
+SimulationCheckpoint Simulation::checkpoint() const {
+  SimulationCheckpoint c;
+  c.particles = p_;
+  c.id_of = id_of_;
+  c.force = force_;
+  c.torque = torque_;
+  c.walls = walls_;
+  c.wall_force = wall_force_;
+  for (const Pair& pr : pairs_) {
+    c.pair_i.push_back(pr.i);
+    c.pair_j.push_back(pr.j);
+  }
+  c.shear = shear_;
+  c.rolling = rolling_;
+  c.wall_shear = wall_shear_;
+  c.wall_rolling = wall_rolling_;
+  c.built_at = built_at_;
+  c.energy_start = energy_start_;
+  c.wall_work = wall_work_;
+  c.wall_work_gross = wall_work_gross_;
+  c.time = time_;
+  c.steps = steps_;
+  return c;
+}
+
+bool SimulationCheckpoint::operator==(const SimulationCheckpoint& o) const {
+  const auto sameWalls = [](const std::vector<Wall>& a, const std::vector<Wall>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t w = 0; w < a.size(); ++w) {
+      if (a[w].point != b[w].point || a[w].normal != b[w].normal ||
+          a[w].velocity != b[w].velocity || a[w].servo.has_value() != b[w].servo.has_value())
+        return false;
+      if (a[w].servo &&
+          (a[w].servo->target_force != b[w].servo->target_force ||
+           a[w].servo->gain != b[w].servo->gain || a[w].servo->max_speed != b[w].servo->max_speed))
+        return false;
+    }
+    return true;
+  };
+  return particles == o.particles && id_of == o.id_of && force == o.force && torque == o.torque &&
+         sameWalls(walls, o.walls) && wall_force == o.wall_force && pair_i == o.pair_i &&
+         pair_j == o.pair_j && shear == o.shear && rolling == o.rolling &&
+         wall_shear == o.wall_shear && wall_rolling == o.wall_rolling && built_at == o.built_at &&
+         energy_start == o.energy_start && wall_work == o.wall_work &&
+         wall_work_gross == o.wall_work_gross && time == o.time && steps == o.steps;
+}
+
+void Simulation::setUpParticles() {
+  const std::size_t n = p_.size();
   mass_.resize(n);
   inv_mass_.resize(n);
   inv_inertia_.resize(n);
@@ -122,10 +214,10 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
     inv_inertia_[i] = fixed ? 0.0 : 1.0 / (0.4 * mass_[i] * p_.radius[i] * p_.radius[i]);
     r_min = std::min(r_min, p_.radius[i]);
   }
-  skin_ = n > 0 ? s.skin_fraction * r_min : 0.0;
+  skin_ = n > 0 ? settings_.skin_fraction * r_min : 0.0;
   wall_gn_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) wall_gn_[i] = normalDamping(s.wall, mass_[i]);
-  features_ = contactFeatures(s);
+  for (std::size_t i = 0; i < n; ++i) wall_gn_[i] = normalDamping(settings_.wall, mass_[i]);
+  features_ = contactFeatures(settings_);
   force_.assign(n, Vec3::Zero());
   torque_.assign(n, Vec3::Zero());
   wall_force_.assign(walls_.size(), Vec3::Zero());
@@ -137,10 +229,6 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
   wall_ft_.assign(n * walls_.size(), 0.0);
   wall_overlap_.assign(n * walls_.size(), 0.0);
   wall_particle_force_.assign(n * walls_.size(), Vec3::Zero());
-  buildNeighbourList();
-  computeForces();
-  driveServoWalls();
-  energy_start_ = totalEnergy();
 }
 
 void Simulation::setWallVelocity(std::size_t w, const Vec3& v) {
@@ -291,6 +379,12 @@ void Simulation::buildNeighbourList() {
   pairs_ = std::move(pairs);
   shear_ = std::move(shear);
   rolling_ = std::move(rolling);
+  built_at_ = p_.position;
+  deriveListArrays();
+}
+
+void Simulation::deriveListArrays() {
+  const std::size_t n = p_.size();
   const std::size_t m = pairs_.size();
   pair_force_.assign(m, Vec3::Zero());
   pair_torque_i_.assign(m, Vec3::Zero());
@@ -322,7 +416,6 @@ void Simulation::buildNeighbourList() {
     incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].j)]++)] =
         ~static_cast<std::int32_t>(k);
   }
-  built_at_ = p_.position;
 }
 
 bool Simulation::needsRebuild() const {

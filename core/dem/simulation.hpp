@@ -69,6 +69,24 @@ struct SimulationSettings {
 /// The features the contacts of `settings` use (all of them when specialise is false).
 ContactFeatures contactFeatures(const SimulationSettings& settings);
 
+/// Everything a Simulation carries from one step to the next, in its internal (cell)
+/// order: a run resumed from it continues bit for bit as if never stopped.
+struct SimulationCheckpoint {
+  ParticleSet particles;                     ///< Internal order: position, velocity, ... (SI).
+  std::vector<std::int32_t> id_of;           ///< Particle id of each internal index.
+  std::vector<Vec3> force, torque;           ///< Of the last step (N, N m), for the next half kick.
+  std::vector<Wall> walls;                   ///< Where they are, how they move, their servos.
+  std::vector<Vec3> wall_force;              ///< Of the last step (N), for the wall work.
+  std::vector<std::int32_t> pair_i, pair_j;  ///< The Verlet list (internal indices).
+  std::vector<Vec3> shear, rolling;          ///< Its tangential and rolling springs (m).
+  std::vector<Vec3> wall_shear, wall_rolling;  ///< Per particle and wall (m).
+  std::vector<Vec3> built_at;                  ///< Positions at the last list build (m).
+  double energy_start = 0.0, wall_work = 0.0, wall_work_gross = 0.0;  ///< J, for the guard
+  double time = 0.0;                                                  ///< s
+  std::int64_t steps = 0;
+  bool operator==(const SimulationCheckpoint&) const;
+};
+
 /// Outcome of step().
 struct StepStatus {
   bool ok = true;
@@ -80,6 +98,11 @@ class Simulation {
   /// Takes the particles' position, velocity, angular velocity, radius, density and fixed
   /// flags. Throws InputError if a particle has radius or density <= 0 or the step is not > 0.
   Simulation(const ParticleSet& particles, std::vector<Wall> walls, const SimulationSettings& s);
+  /// Resumes the run `checkpoint` was taken from; `s` must be the settings it ran with.
+  /// Throws InputError if the checkpoint's arrays do not fit together.
+  Simulation(const SimulationCheckpoint& checkpoint, const SimulationSettings& s);
+  /// The state to resume from (see SimulationCheckpoint).
+  SimulationCheckpoint checkpoint() const;
 
   /// Advances `n` steps. Stops early, with ok = false, if the state stops being finite or
   /// the total energy (kinetic, elastic, gravitational) exceeds 1.5 times its start plus
@@ -122,7 +145,9 @@ class Simulation {
   struct Pair {
     std::int32_t i, j;
   };
+  void setUpParticles();  // masses, skin, damping, features and zeroed work arrays
   void buildNeighbourList();
+  void deriveListArrays();  // per-pair masses, damping and incidence lists from pairs_
   void computeForces();
   template <bool Friction, bool Damping, bool Rolling, bool Gravity>
   void computeForcesFor();

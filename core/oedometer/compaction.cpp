@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 
 #include "common/error.hpp"
@@ -93,6 +94,24 @@ void appendSample(TimeSeries& s, const dem::Simulation& sim, const Cell& cell, i
   s.stage.push_back(stage);
 }
 
+// A checkpoint of another specimen (or a damaged one) would resume into nonsense.
+void checkBelongs(const CompactionCheckpoint& from, const ParticleSet& specimen) {
+  const ParticleSet& p = from.simulation.particles;
+  bool same = p.size() == specimen.size() && from.simulation.id_of.size() == p.size();
+  for (std::size_t i = 0; same && i < p.size(); ++i) {
+    const std::int32_t id = from.simulation.id_of[i];
+    same = id >= 0 && static_cast<std::size_t>(id) < specimen.size() &&
+           p.radius[i] == specimen.radius[static_cast<std::size_t>(id)] &&
+           p.density[i] == specimen.density[static_cast<std::size_t>(id)];
+  }
+  if (!same) {
+    throw InputError::field("checkpoint", std::to_string(p.size()) + " particles",
+                            "must be of the specimen being compacted (" +
+                                std::to_string(specimen.size()) +
+                                " particles, the same sizes and densities)");
+  }
+}
+
 }  // namespace
 
 CellBounds cellBounds(const ParticleSet& specimen, const Container& container) {
@@ -125,8 +144,11 @@ const char* compactionEndName(CompactionEnd end) {
   return "?";
 }
 
-CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
-                         const CompactionControl& control) {
+namespace {
+
+// compact() from the start (from == nullptr) or from a checkpoint of the same run.
+CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
+                               const CompactionControl& control, const CompactionCheckpoint* from) {
   if (specimen.size() == 0) {
     throw InputError::field("specimen", "0 particles", "needs at least one particle to compact");
   }
@@ -138,11 +160,16 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
   const dem::TimeStepChoice step =
       dem::chooseTimeStep(specimen, scene.time, dem::stiffest(scene.contact));
   const dem::RunLength length = dem::runLength(scene.time, step.dt);
-  dem::Simulation sim(specimen, cell.walls(), dem::simulationSettings(scene, step.dt));
+  const dem::SimulationSettings settings = dem::simulationSettings(scene, step.dt);
+  if (from != nullptr) checkBelongs(*from, specimen);
+  const std::unique_ptr<dem::Simulation> simulation =
+      from != nullptr ? std::make_unique<dem::Simulation>(from->simulation, settings)
+                      : std::make_unique<dem::Simulation>(specimen, cell.walls(), settings);
+  dem::Simulation& sim = *simulation;
 
   const std::vector<double> levels = o.stressLevels();
-  int stage = 0;
-  bool holding = false;  // velocity mode: target reached, piston stopped
+  int stage = from != nullptr ? from->stage : 0;
+  bool holding = from != nullptr && from->holding;  // velocity mode: target reached, piston stopped
   const auto startStage = [&] {
     holding = false;
     const Vec3 inward = sim.walls()[kPistonWall].normal;
@@ -153,20 +180,23 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
       sim.setWallVelocity(kPistonWall, *o.velocity * inward);
     }
   };
-  startStage();
-
   CompactionResult result;
   result.dt = step.dt;
   result.dt_automatic = step.automatic;
   result.stable_limit = step.stable_limit;
-  appendSample(result.series, sim, cell, stage, specimen.size());
-  if (control.output) control.output(sim);
+  if (from == nullptr) {
+    startStage();
+    appendSample(result.series, sim, cell, stage, specimen.size());
+    if (control.output) control.output(sim);
+  } else {
+    result.series = from->series;
+  }
 
   auto last_progress = std::chrono::steady_clock::now();
-  std::int64_t next_output = length.output_every;
+  std::int64_t next_output = from != nullptr ? from->next_output : length.output_every;
   bool ended = false;
-  int settled_checks = 0;
-  std::int64_t next_check = kCheckEvery;
+  int settled_checks = from != nullptr ? from->settled_checks : 0;
+  std::int64_t next_check = from != nullptr ? from->next_check : kCheckEvery;
   while (!ended && sim.stepCount() < length.steps) {
     const std::int64_t chunk =
         std::min({kCancelEvery, length.steps - sim.stepCount(), next_output - sim.stepCount(),
@@ -220,6 +250,10 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
         ended = true;
       }
     }
+    if (!ended && control.checkpoint && control.checkpoint_due && control.checkpoint_due()) {
+      control.checkpoint({sim.checkpoint(), stage, holding, settled_checks, next_output, next_check,
+                          result.series});
+    }
     const auto now = std::chrono::steady_clock::now();
     if ((control.progress || control.live) && (ended || now - last_progress >= kProgressInterval)) {
       last_progress = now;
@@ -255,6 +289,19 @@ CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
         {wall.point, wall.normal, wall.velocity, sim.wallLoad(w), cell.area(sim, w)});
   }
   return result;
+}
+
+}  // namespace
+
+CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
+                         const CompactionControl& control) {
+  return runCompaction(specimen, scene, control, nullptr);
+}
+
+CompactionResult resumeCompaction(const ParticleSet& specimen, const Scene& scene,
+                                  const CompactionCheckpoint& from,
+                                  const CompactionControl& control) {
+  return runCompaction(specimen, scene, control, &from);
 }
 
 }  // namespace soilfabric::oedometer

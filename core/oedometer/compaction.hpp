@@ -60,6 +60,19 @@ struct CompactionProgress {
   double vertical_strain = 0.0;  ///< (H0 - H) / H0, > 0 compressed (-).
 };
 
+/// Everything a compaction carries on: the simulation and where the loading is. Resuming
+/// from it gives the same bytes as a run never stopped (io/checkpoint_file.hpp stores it).
+struct CompactionCheckpoint {
+  dem::SimulationCheckpoint simulation;
+  int stage = 0;                 ///< Current stage, from 0.
+  bool holding = false;          ///< Velocity mode: target reached, piston stopped.
+  int settled_checks = 0;        ///< Settling checks passed in a row.
+  std::int64_t next_output = 0;  ///< Step of the next stored sample.
+  std::int64_t next_check = 0;   ///< Step of the next settling check.
+  TimeSeries series;             ///< Samples so far.
+  bool operator==(const CompactionCheckpoint&) const = default;
+};
+
 struct CompactionControl {
   /// Called every few hundred steps (never more often than every 50 ms of wall-clock).
   std::function<void(const CompactionProgress&)> progress;
@@ -69,6 +82,10 @@ struct CompactionControl {
   /// simulation, for live views.
   std::function<void(const dem::Simulation&)> live;
   const std::atomic<bool>* cancel = nullptr;  ///< Checked every few hundred steps.
+  /// Asked at every settling check whether to take a checkpoint now (for example, when
+  /// some minutes of wall-clock time have passed); `checkpoint` then receives it.
+  std::function<bool()> checkpoint_due;
+  std::function<void(const CompactionCheckpoint&)> checkpoint;
 };
 
 struct CompactionResult {
@@ -92,5 +109,12 @@ struct CompactionResult {
 /// step, and Error (one sentence, with time and particle) if the run goes unstable.
 CompactionResult compact(const ParticleSet& specimen, const Scene& scene,
                          const CompactionControl& control = {});
+
+/// Resumes the compaction of `specimen` with `scene` (both as the run started with) from
+/// `from`, a checkpoint taken by that run: the result is the one the run would have had.
+/// Throws InputError if the checkpoint does not belong to this specimen.
+CompactionResult resumeCompaction(const ParticleSet& specimen, const Scene& scene,
+                                  const CompactionCheckpoint& from,
+                                  const CompactionControl& control = {});
 
 }  // namespace soilfabric::oedometer

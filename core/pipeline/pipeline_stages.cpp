@@ -31,8 +31,11 @@ ResultFile specimenFile(const PackedSpecimen& specimen) {
 }
 
 CompactedState compactSpecimen(const Scene& scene, const ResultFile& specimen,
-                               const oedometer::CompactionControl& control) {
-  oedometer::CompactionResult run = oedometer::compact(specimen.particles, scene, control);
+                               const oedometer::CompactionControl& control,
+                               const oedometer::CompactionCheckpoint* resume) {
+  oedometer::CompactionResult run =
+      resume != nullptr ? oedometer::resumeCompaction(specimen.particles, scene, *resume, control)
+                        : oedometer::compact(specimen.particles, scene, control);
   CompactedState out;
   ResultFile& state = out.state;
   state.stage = "compaction";

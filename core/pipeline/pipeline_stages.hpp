@@ -41,10 +41,12 @@ struct CompactedState {
   double stable_limit = 0.0;  ///< s
 };
 
-/// Compacts the specimen of `specimen` (a packing result file) in the oedometer of `scene`.
-/// Throws as oedometer::compact does.
+/// Compacts the specimen of `specimen` (a packing result file) in the oedometer of `scene`,
+/// from the start or, with `resume`, from a checkpoint of the same run. Throws as
+/// oedometer::compact does.
 CompactedState compactSpecimen(const Scene& scene, const ResultFile& specimen,
-                               const oedometer::CompactionControl& control = {});
+                               const oedometer::CompactionControl& control = {},
+                               const oedometer::CompactionCheckpoint* resume = nullptr);
 
 /// Stage 4: classifies `state` with `criterion`, marks every particle's class in `state`
 /// and stores the report there (/analysis).

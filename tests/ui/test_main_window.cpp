@@ -44,7 +44,7 @@ double shownCu(const MainWindow& w) {
 }
 
 // Waits for the next jobFinished; its (ok, message), or (false, "timeout").
-std::pair<bool, QString> waitForJob(MainWindow& w, QSignalSpy& spy, int timeout_ms) {
+std::pair<bool, QString> waitForJob(MainWindow& /*window*/, QSignalSpy& spy, int timeout_ms) {
   if (spy.isEmpty() && !spy.wait(timeout_ms)) return {false, "timeout"};
   const QList<QVariant> args = spy.takeFirst();
   return {args.at(0).toBool(), args.at(1).toString()};
