@@ -24,7 +24,6 @@ constexpr std::size_t kParallelFrom = 2048;
 struct ContactForce {
   Vec3 force = Vec3::Zero();  // on the first body (N)
   double fn = 0.0;            // normal force, > 0 pushes apart (N)
-  double ft = 0.0;            // tangential force magnitude (N)
 };
 
 // The linear law for one contact. n points from the second body to the first, v_rel is
@@ -33,8 +32,10 @@ struct ContactForce {
 // Friction and Damping are known at compile time (ContactFeatures): a scene without them
 // does not pay for their arithmetic.
 template <bool Friction, bool Damping>
-ContactForce linearContact(const Vec3& n, double overlap, const Vec3& v_rel, double m_eff,
-                           double gn, const ContactParameters& p, double dt, Vec3& shear) {
+[[gnu::always_inline]] inline ContactForce linearContact(const Vec3& n, double overlap,
+                                                         const Vec3& v_rel, double m_eff, double gn,
+                                                         const ContactParameters& p, double dt,
+                                                         Vec3& shear) {
   ContactForce out;
   const double vn = v_rel.dot(n);
   double fn = p.kn * overlap;
@@ -47,24 +48,23 @@ ContactForce linearContact(const Vec3& n, double overlap, const Vec3& v_rel, dou
   }
   const Vec3 vt = v_rel - vn * n;
   // Keep the spring in the tangent plane as the contact rotates, at its length.
-  const double length = shear.norm();
+  const double length2 = shear.squaredNorm();
   shear -= shear.dot(n) * n;
-  const double projected = shear.norm();
-  if (projected > 0.0) shear *= length / projected;
+  const double projected2 = shear.squaredNorm();
+  if (projected2 > 0.0) shear *= std::sqrt(length2 / projected2);
   shear += vt * dt;
   const Vec3 damping = Damping ? Vec3(-p.gt * m_eff * vt) : Vec3(Vec3::Zero());
   Vec3 ft = -p.kt * shear + damping;
   const double cap = p.mu * std::abs(fn);
-  const double magnitude = ft.norm();
-  if (magnitude > cap) {
+  // Squared, so a sticking contact needs no square root.
+  const double magnitude2 = ft.squaredNorm();
+  if (magnitude2 > cap * cap) {
     // Sliding: the force sits on the Coulomb limit and the spring shrinks to match it.
-    const double ratio = magnitude > 0.0 ? cap / magnitude : 0.0;
-    ft *= ratio;
+    ft *= cap / std::sqrt(magnitude2);
     if (p.kt > 0.0) shear = -(ft - damping) / p.kt;
   }
   out.force = fn * n + ft;
   out.fn = fn;
-  out.ft = ft.norm();
   return out;
 }
 
@@ -226,7 +226,6 @@ void Simulation::setUpParticles() {
   wall_shear_.assign(n * walls_.size(), Vec3::Zero());
   wall_rolling_.assign(n * walls_.size(), Vec3::Zero());
   wall_fn_.assign(n * walls_.size(), 0.0);
-  wall_ft_.assign(n * walls_.size(), 0.0);
   wall_overlap_.assign(n * walls_.size(), 0.0);
   wall_particle_force_.assign(n * walls_.size(), Vec3::Zero());
 }
@@ -387,10 +386,9 @@ void Simulation::deriveListArrays() {
   const std::size_t n = p_.size();
   const std::size_t m = pairs_.size();
   pair_force_.assign(m, Vec3::Zero());
-  pair_torque_i_.assign(m, Vec3::Zero());
-  pair_torque_j_.assign(m, Vec3::Zero());
+  pair_lever_.assign(m, Vec3::Zero());
+  pair_rolling_moment_.assign(features_.rolling ? m : 0, Vec3::Zero());
   pair_fn_.assign(m, 0.0);
-  pair_ft_.assign(m, 0.0);
   pair_overlap_.assign(m, 0.0);
   // Damping depends on the pair's masses only: computed here, not at every step (the
   // restitution conversion costs a log and two square roots).
@@ -480,15 +478,26 @@ void Simulation::computeForcesFor() {
     const auto i = static_cast<std::size_t>(pairs_[kk].i),
                j = static_cast<std::size_t>(pairs_[kk].j);
     const Vec3 d = p_.position[i] - p_.position[j];
-    const double distance = d.norm();
-    const double overlap = p_.radius[i] + p_.radius[j] - distance;
-    if (overlap <= 0.0 || distance <= 0.0) {
-      shear_[kk].setZero();
-      rolling_[kk].setZero();
-      pair_force_[kk].setZero();
-      pair_torque_i_[kk].setZero();
-      pair_torque_j_[kk].setZero();
-      pair_fn_[kk] = pair_ft_[kk] = pair_overlap_[kk] = 0.0;
+    const double reach = p_.radius[i] + p_.radius[j];
+    const double distance2 = d.squaredNorm();
+    // Apart (no square root needed to tell), or centres coinciding (no normal).
+    const bool apart = !(distance2 < reach * reach) || distance2 <= 0.0;
+    const double distance = apart ? 0.0 : std::sqrt(distance2);
+    const double overlap = reach - distance;
+    if (apart || overlap <= 0.0) {
+      // A pair that did not touch at its last computation has its results zero already,
+      // and its springs too unless a list rebuild carried them over: most listed pairs
+      // stay apart, and rewriting them every step is memory traffic for nothing.
+      const bool springs =
+          (Friction && shear_[kk] != Vec3::Zero()) || (Rolling && rolling_[kk] != Vec3::Zero());
+      if (pair_overlap_[kk] != 0.0 || springs) {
+        shear_[kk].setZero();
+        rolling_[kk].setZero();
+        pair_force_[kk].setZero();
+        pair_lever_[kk].setZero();
+        if (Rolling) pair_rolling_moment_[kk].setZero();
+        pair_fn_[kk] = pair_overlap_[kk] = 0.0;
+      }
       continue;
     }
     const Vec3 normal = d / distance;  // from j to i
@@ -506,10 +515,10 @@ void Simulation::computeForcesFor() {
       rolling_moment = rollingMoment(normal, p_.angular_velocity[i] - p_.angular_velocity[j], r_eff,
                                      c.fn, pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
     }
-    pair_torque_i_[kk] = arm_i.cross(tangential) + rolling_moment;
-    pair_torque_j_[kk] = arm_j.cross(-tangential) - rolling_moment;
+    // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
+    pair_lever_[kk] = normal.cross(tangential);
+    if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
     pair_fn_[kk] = c.fn;
-    pair_ft_[kk] = c.ft;
     pair_overlap_[kk] = overlap;
   }
   const ContactParameters& wp = settings_.wall;
@@ -523,10 +532,12 @@ void Simulation::computeForcesFor() {
       const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
       if (code >= 0) {
         f += pair_force_[static_cast<std::size_t>(code)];
-        t += pair_torque_i_[static_cast<std::size_t>(code)];
+        t -= p_.radius[i] * pair_lever_[static_cast<std::size_t>(code)];
+        if (Rolling) t += pair_rolling_moment_[static_cast<std::size_t>(code)];
       } else {
         f -= pair_force_[static_cast<std::size_t>(~code)];
-        t += pair_torque_j_[static_cast<std::size_t>(~code)];
+        t -= p_.radius[i] * pair_lever_[static_cast<std::size_t>(~code)];
+        if (Rolling) t -= pair_rolling_moment_[static_cast<std::size_t>(~code)];
       }
     }
     for (std::size_t w = 0; w < walls; ++w) {
@@ -534,10 +545,16 @@ void Simulation::computeForcesFor() {
       const Wall& wall = walls_[w];
       const double overlap = p_.radius[i] - (p_.position[i] - wall.point).dot(wall.normal);
       if (overlap <= 0.0) {
-        wall_shear_[slot].setZero();
-        wall_rolling_[slot].setZero();
-        wall_fn_[slot] = wall_ft_[slot] = wall_overlap_[slot] = 0.0;
-        wall_particle_force_[slot].setZero();
+        // Most particles touch no wall: their slots are zero already (cleared when they
+        // last let go; springs may come from a checkpoint), so only an opening contact is.
+        const bool springs = (Friction && wall_shear_[slot] != Vec3::Zero()) ||
+                             (Rolling && wall_rolling_[slot] != Vec3::Zero());
+        if (wall_overlap_[slot] != 0.0 || springs) {
+          wall_shear_[slot].setZero();
+          wall_rolling_[slot].setZero();
+          wall_fn_[slot] = wall_overlap_[slot] = 0.0;
+          wall_particle_force_[slot].setZero();
+        }
         continue;
       }
       const Vec3 arm = -p_.radius[i] * wall.normal;
@@ -551,27 +568,25 @@ void Simulation::computeForcesFor() {
                            wp.eta * wp.mu, dt, wall_rolling_[slot]);
       }
       wall_fn_[slot] = c.fn;
-      wall_ft_[slot] = c.ft;
       wall_overlap_[slot] = overlap;
       wall_particle_force_[slot] = c.force;
     }
     force_[i] = f;
     torque_[i] = t;
   }
-  for (std::size_t w = 0; w < walls; ++w) {
-    Vec3 sum = Vec3::Zero();
-    int touching = 0;
-    double damping = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      sum -= wall_particle_force_[i * walls + w];
-      if (wall_overlap_[i * walls + w] > 0.0) {
-        ++touching;
-        damping += wall_gn_[i] * mass_[i];
-      }
+  // Wall totals, particles in id order for every wall (fixed order: thread-independent),
+  // read in memory order; only touching slots add anything.
+  std::fill(wall_force_.begin(), wall_force_.end(), Vec3::Zero());
+  std::fill(wall_contacts_.begin(), wall_contacts_.end(), 0);
+  std::fill(wall_damping_.begin(), wall_damping_.end(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t w = 0; w < walls; ++w) {
+      const std::size_t slot = i * walls + w;
+      if (!(wall_overlap_[slot] > 0.0)) continue;
+      wall_force_[w] -= wall_particle_force_[slot];
+      ++wall_contacts_[w];
+      wall_damping_[w] += wall_gn_[i] * mass_[i];
     }
-    wall_force_[w] = sum;
-    wall_contacts_[w] = touching;
-    wall_damping_[w] = damping;
   }
 }
 
@@ -679,14 +694,21 @@ std::vector<ContactRow> Simulation::contacts() const {
     if (pair_overlap_[k] <= 0.0) continue;
     const std::int32_t a = id_of_[static_cast<std::size_t>(pairs_[k].i)];
     const std::int32_t b = id_of_[static_cast<std::size_t>(pairs_[k].j)];
-    out.push_back({std::min(a, b), std::max(a, b), pair_fn_[k], pair_ft_[k], pair_overlap_[k]});
+    // The tangential force is what the contact force has beside its normal part.
+    const std::size_t i = static_cast<std::size_t>(pairs_[k].i),
+                      j = static_cast<std::size_t>(pairs_[k].j);
+    const Vec3 normal = (p_.position[i] - p_.position[j]).normalized();
+    const double ft = (pair_force_[k] - pair_fn_[k] * normal).norm();
+    out.push_back({std::min(a, b), std::max(a, b), pair_fn_[k], ft, pair_overlap_[k]});
   }
   const std::size_t walls = walls_.size();
   for (std::size_t i = 0; i < p_.size(); ++i) {
     for (std::size_t w = 0; w < walls; ++w) {
       const std::size_t slot = i * walls + w;
       if (wall_overlap_[slot] > 0.0) {
-        out.push_back({id_of_[i], -1 - static_cast<std::int32_t>(w), wall_fn_[slot], wall_ft_[slot],
+        const Vec3& normal = walls_[w].normal;
+        const double ft = (wall_particle_force_[slot] - wall_fn_[slot] * normal).norm();
+        out.push_back({id_of_[i], -1 - static_cast<std::int32_t>(w), wall_fn_[slot], ft,
                        wall_overlap_[slot]});
       }
     }
@@ -716,10 +738,10 @@ std::size_t Simulation::memoryBytes() const {
        bytesOf(force_) + bytesOf(torque_) + bytesOf(wall_gn_) + bytesOf(built_at_) +
        bytesOf(incidence_offset_);
   b += bytesOf(pairs_) + bytesOf(shear_) + bytesOf(rolling_) + bytesOf(pair_force_) +
-       bytesOf(pair_torque_i_) + bytesOf(pair_torque_j_) + bytesOf(pair_fn_) + bytesOf(pair_ft_) +
+       bytesOf(pair_lever_) + bytesOf(pair_rolling_moment_) + bytesOf(pair_fn_) +
        bytesOf(pair_overlap_) + bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
-  b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_ft_) +
-       bytesOf(wall_overlap_) + bytesOf(wall_particle_force_);
+  b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_overlap_) +
+       bytesOf(wall_particle_force_);
   b += bytesOf(walls_) + bytesOf(wall_force_) + bytesOf(wall_contacts_) + bytesOf(wall_damping_) +
        bytesOf(wall_force_before_);
   return b;

@@ -169,18 +169,19 @@ class Simulation {
 
   // Verlet list, its tangential histories and per-pair results.
   std::vector<Pair> pairs_;
-  std::vector<Vec3> shear_;       // tangential spring per pair (m)
-  std::vector<Vec3> rolling_;     // rolling spring per pair (m)
-  std::vector<Vec3> pair_force_;  // force on i (N)
-  std::vector<Vec3> pair_torque_i_, pair_torque_j_;
-  std::vector<double> pair_fn_, pair_ft_, pair_overlap_;
+  std::vector<Vec3> shear_;                // tangential spring per pair (m)
+  std::vector<Vec3> rolling_;              // rolling spring per pair (m)
+  std::vector<Vec3> pair_force_;           // force on i (N)
+  std::vector<Vec3> pair_lever_;           // n x tangential force (N); torques -r (n x t)
+  std::vector<Vec3> pair_rolling_moment_;  // on i (N m), only when rolling is on
+  std::vector<double> pair_fn_, pair_overlap_;
   std::vector<double> pair_m_eff_, pair_gn_;  // effective mass (kg) and normal damping (1/s)
   std::vector<double> wall_gn_;               // normal damping of each particle on a wall (1/s)
   // Per particle, the pairs it is in (CSR), for a fixed-order sum.
   std::vector<std::int32_t> incidence_offset_, incidence_pair_;
   // Wall contacts: per particle and wall.
   std::vector<Vec3> wall_shear_, wall_rolling_;
-  std::vector<double> wall_fn_, wall_ft_, wall_overlap_;
+  std::vector<double> wall_fn_, wall_overlap_;
   std::vector<Vec3> wall_particle_force_;
   std::vector<Vec3> built_at_;  // positions at the last list build
   double skin_ = 0.0;

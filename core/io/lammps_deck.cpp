@@ -70,40 +70,11 @@ std::string dataFile(const DeckInputs& in) {
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   const Vec3 margin = Vec3::Constant(2.0 * r_max);
-  const Vec3 lo = in.cell.lo - margin, hi = in.cell.hi + margin;
-  std::string s = "LAMMPS data file: SoilFabric specimen (SI units; type = GSD interval + 1, " +
-                  std::to_string(in.grain_types + 1) + " = piston marker)\n\n";
-  s += std::to_string(p.size() + 1) + " atoms\n" + std::to_string(in.grain_types + 1) +
-       " atom types\n\n";
-  for (int a = 0; a < 3; ++a) {
-    static const char* names[] = {"x", "y", "z"};
-    s += num(lo[a]) + " " + num(hi[a]) + " " + names[a] + "lo " + names[a] + "hi\n";
-  }
-  s += "\nAtoms # sphere\n\n";
-  const auto typeOf = [&](std::size_t i) {
-    return p.interval[i] >= 0 ? p.interval[i] + 1 : in.grain_types;
-  };
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    s += std::to_string(i + 1) + " " + std::to_string(typeOf(i)) + " " + num(2.0 * p.radius[i]) +
-         " " + num(p.density[i]) + " " + num(p.position[i].x()) + " " + num(p.position[i].y()) +
-         " " + num(p.position[i].z()) + "\n";
-  }
   // The marker sits where the piston plane starts; it touches nothing (neigh_modify
   // exclude) and only carries the piston's position from step to step.
   const Vec3 centre = 0.5 * (in.cell.lo + in.cell.hi);
-  const double r_min = *std::min_element(p.radius.begin(), p.radius.end());
-  s += std::to_string(in.marker_id) + " " + std::to_string(in.grain_types + 1) + " " +
-       num(2.0 * r_min) + " " + num(p.density[0]) + " " + num(centre.x()) + " " + num(centre.y()) +
-       " " + num(in.cell.hi.z()) + "\n";
-  s += "\nVelocities\n\n";
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3& v = p.velocity[i];
-    const Vec3& w = p.angular_velocity[i];
-    s += std::to_string(i + 1) + " " + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + " " +
-         num(w.x()) + " " + num(w.y()) + " " + num(w.z()) + "\n";
-  }
-  s += std::to_string(in.marker_id) + " 0 0 0 0 0 0\n";
-  return s;
+  return lammpsDataFile(p, in.cell.lo - margin, in.cell.hi + margin, in.grain_types,
+                        Vec3(centre.x(), centre.y(), in.cell.hi.z()));
 }
 
 // The stop check of one stage: settled when the conditions held at every one of the
@@ -308,6 +279,42 @@ std::string deckFile(const DeckInputs& in) {
 }
 
 }  // namespace
+
+std::string lammpsDataFile(const ParticleSet& p, const Vec3& lo, const Vec3& hi, int grain_types,
+                           const std::optional<Vec3>& marker) {
+  const std::size_t atoms = p.size() + (marker ? 1 : 0);
+  const int types = grain_types + (marker ? 1 : 0);
+  std::string s = "LAMMPS data file: SoilFabric specimen (SI units; type = GSD interval + 1" +
+                  (marker ? ", " + std::to_string(types) + " = piston marker" : std::string()) +
+                  ")\n\n" + std::to_string(atoms) + " atoms\n" + std::to_string(types) +
+                  " atom types\n\n";
+  static const char* names[] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    s += num(lo[a]) + " " + num(hi[a]) + " " + names[a] + "lo " + names[a] + "hi\n";
+  }
+  s += "\nAtoms # sphere\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int type = p.interval[i] >= 0 ? p.interval[i] + 1 : grain_types;
+    s += std::to_string(i + 1) + " " + std::to_string(type) + " " + num(2.0 * p.radius[i]) + " " +
+         num(p.density[i]) + " " + num(p.position[i].x()) + " " + num(p.position[i].y()) + " " +
+         num(p.position[i].z()) + "\n";
+  }
+  if (marker) {
+    const double r_min = *std::min_element(p.radius.begin(), p.radius.end());
+    s += std::to_string(atoms) + " " + std::to_string(types) + " " + num(2.0 * r_min) + " " +
+         num(p.density[0]) + " " + num(marker->x()) + " " + num(marker->y()) + " " +
+         num(marker->z()) + "\n";
+  }
+  s += "\nVelocities\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& v = p.velocity[i];
+    const Vec3& w = p.angular_velocity[i];
+    s += std::to_string(i + 1) + " " + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + " " +
+         num(w.x()) + " " + num(w.y()) + " " + num(w.z()) + "\n";
+  }
+  if (marker) s += std::to_string(atoms) + " 0 0 0 0 0 0\n";
+  return s;
+}
 
 LammpsExport exportLammps(const ResultFile& specimen, const Scene& scene, const std::string& dir) {
   const ParticleSet& p = specimen.particles;

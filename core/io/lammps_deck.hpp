@@ -6,6 +6,7 @@
 /// writes dumps that io/lammps_import.hpp reads back for the PF analysis.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,13 @@ struct LammpsExport {
   /// without them.
   std::vector<std::string> differences;
 };
+
+/// A LAMMPS data file (atom_style sphere, SI) of `particles` in the box [lo, hi] (m):
+/// atom i + 1 of type interval + 1 (`grain_types` for a grain of no interval), with
+/// diameter, density, position and velocities. `marker`: one more atom, of type
+/// grain_types + 1, at that point (the deck's piston marker).
+std::string lammpsDataFile(const ParticleSet& particles, const Vec3& lo, const Vec3& hi,
+                           int grain_types, const std::optional<Vec3>& marker);
 
 /// Writes kLammpsDataFile, kLammpsDeckFile, kLammpsSpecimenFile and kLammpsManifestFile
 /// into `dir` (created if missing; existing files of these names are replaced, each

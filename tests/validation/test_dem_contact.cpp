@@ -395,9 +395,10 @@ class TestDemContact : public QObject {
     const Simulation bare(ps, {}, s);
     const Simulation walled(ps, {Wall{Vec3(0, 0, -1e-3), Vec3::UnitZ(), Vec3::Zero(), {}}}, s);
     QVERIFY(bare.memoryBytes() >= 100 * (3 * sizeof(Vec3) + 2 * sizeof(double)));
-    // One wall adds its per-particle contact slots: springs, forces and overlap.
+    // One wall adds its per-particle contact slots: two springs, the force, the normal
+    // force and the overlap.
     QVERIFY(walled.memoryBytes() - bare.memoryBytes() >=
-            100 * (3 * sizeof(Vec3) + 3 * sizeof(double)));
+            100 * (3 * sizeof(Vec3) + 2 * sizeof(double)));
   }
 };
 
