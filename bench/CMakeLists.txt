@@ -23,3 +23,6 @@ endif()
 add_executable(bench_accuracy bench_accuracy.cpp)
 soilfabric_use_osmesa(bench_accuracy)
 target_link_libraries(bench_accuracy PRIVATE soilfabric_cli_commands soilfabric_warnings)
+
+add_executable(bench_lammps_import bench_lammps_import.cpp)
+target_link_libraries(bench_lammps_import PRIVATE soilfabric_core soilfabric_warnings)

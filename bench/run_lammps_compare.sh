@@ -23,7 +23,7 @@ for n in 10000 40000; do
   for t in 1 2; do
     rate[sf$t]="$(for r in $(seq "$rounds"); do
       OMP_NUM_THREADS=$t "$bin" "$root/resources/scenes/default.json" "$n" "$steps" no-rolling \
-        --lammps "$work" | awk -F'|' '{print $7}'
+        --lammps "$work" | awk -F'|' '{print $7 + 0}'
     done | best)"
   done
   atoms="$(sed -n 's/^\([0-9]*\) atoms$/\1/p' "$work/bench.data")"
