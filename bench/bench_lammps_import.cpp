@@ -23,7 +23,7 @@ using namespace soilfabric;
 
 namespace {
 
-constexpr double kRadius = 5e-4;                  // m
+constexpr double kRadius = 5e-4;                   // m
 constexpr double kSpacing = 2.0 * kRadius - 1e-7;  // touching: 0.1 um overlap
 
 void writeSynthetic(const std::string& dir, std::size_t side) {
@@ -39,9 +39,9 @@ void writeSynthetic(const std::string& dir, std::size_t side) {
   const double lo = -0.5 * static_cast<double>(side - 1) * kSpacing;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t x = k % side, y = (k / side) % side, z = k / (side * side);
-    specimen.particles.position[k] = Vec3(lo + kSpacing * static_cast<double>(x),
-                                          lo + kSpacing * static_cast<double>(y),
-                                          lo + kSpacing * static_cast<double>(z));
+    specimen.particles.position[k] =
+        Vec3(lo + kSpacing * static_cast<double>(x), lo + kSpacing * static_cast<double>(y),
+             lo + kSpacing * static_cast<double>(z));
     specimen.particles.radius[k] = kRadius;
     specimen.particles.density[k] = 2650.0;
     specimen.particles.interval[k] = static_cast<std::int32_t>(k % 20);
@@ -63,9 +63,10 @@ void writeSynthetic(const std::string& dir, std::size_t side) {
   std::fclose(m);
 
   const auto header = [](std::FILE* f, const char* item, std::size_t rows, const char* cols) {
-    std::fprintf(f, "ITEM: TIMESTEP\n1000\nITEM: NUMBER OF %s\n%zu\nITEM: BOX BOUNDS ff ff ff\n"
-                 "-1 1\n-1 1\n-1 1\nITEM: %s %s\n", item, rows,
-                 std::string(item) == "ATOMS" ? "ATOMS" : "ENTRIES", cols);
+    std::fprintf(f,
+                 "ITEM: TIMESTEP\n1000\nITEM: NUMBER OF %s\n%zu\nITEM: BOX BOUNDS ff ff ff\n"
+                 "-1 1\n-1 1\n-1 1\nITEM: %s %s\n",
+                 item, rows, std::string(item) == "ATOMS" ? "ATOMS" : "ENTRIES", cols);
   };
   std::FILE* a = std::fopen((base / kLammpsFinalAtomsFile).c_str(), "w");
   std::string cols = "id type radius mass x y z vx vy vz omegax omegay omegaz fx fy fz";
@@ -76,11 +77,11 @@ void writeSynthetic(const std::string& dir, std::size_t side) {
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3& x = specimen.particles.position[k];
     const double jitter = 1e-9 * static_cast<double>(k % 97);  // 17 digits, as LAMMPS writes
-    std::fprintf(a, "%zu %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g "
-                    "%.17g %.17g %.17g 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n",
-                 k + 1, static_cast<int>(k % 20) + 1, kRadius, mass, x.x(), x.y(), x.z(),
-                 jitter, -jitter, 2 * jitter, jitter, jitter, -jitter, 1e-3 + jitter, jitter,
-                 -jitter);
+    std::fprintf(a,
+                 "%zu %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g "
+                 "%.17g %.17g %.17g 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n",
+                 k + 1, static_cast<int>(k % 20) + 1, kRadius, mass, x.x(), x.y(), x.z(), jitter,
+                 -jitter, 2 * jitter, jitter, jitter, -jitter, 1e-3 + jitter, jitter, -jitter);
   }
   std::fprintf(a, "%zu 21 %.17g 1 0 0 %.17g", n + 1, kRadius, half);  // the piston marker
   for (int k = 0; k < 33; ++k) std::fputs(" 0", a);
@@ -88,9 +89,10 @@ void writeSynthetic(const std::string& dir, std::size_t side) {
   std::fclose(a);
   std::FILE* c = std::fopen((base / kLammpsFinalContactsFile).c_str(), "w");
   const std::size_t pairs = 3 * side * side * (side - 1);
-  header(c, "ENTRIES", pairs, "index c_pair_atoms[1] c_pair_atoms[2] c_pair_forces[1] "
-                              "c_pair_forces[2] c_pair_forces[3] c_pair_forces[4] "
-                              "c_pair_forces[5] c_pair_forces[6]");
+  header(c, "ENTRIES", pairs,
+         "index c_pair_atoms[1] c_pair_atoms[2] c_pair_forces[1] "
+         "c_pair_forces[2] c_pair_forces[3] c_pair_forces[4] "
+         "c_pair_forces[5] c_pair_forces[6]");
   std::size_t row = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t x = k % side, y = (k / side) % side, z = k / (side * side);
@@ -132,7 +134,7 @@ int main(int argc, char** argv) {
     bytes += std::filesystem::file_size(std::filesystem::path(dir) / f);
   std::printf("| %zu | %zu | %.2f | %.1f | %.1f | %.0f | %.1f | %.0f | %.1f |\n",
               state.particles.size(), state.contacts.size(), static_cast<double>(bytes) / 1e9,
-              seconds(t0, t1), seconds(t1, t2), import_rss, seconds(t2, t3),
-              bench::peakMemoryMiB(), 100.0 * report.fabric.pfFractionNumber());
+              seconds(t0, t1), seconds(t1, t2), import_rss, seconds(t2, t3), bench::peakMemoryMiB(),
+              100.0 * report.fabric.pfFractionNumber());
   return 0;
 }
