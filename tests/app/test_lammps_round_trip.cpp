@@ -1,6 +1,9 @@
 // The LAMMPS round trip with Debian's `lmp`: a small specimen is compacted by SoilFabric
-// and, exported, by LAMMPS; imported back, both must give the same primary fabric within
-// 2 percentage points. Exits with 77 (CTest: skipped, never passed) when lmp is missing.
+// and, exported, by LAMMPS; imported back, both must give the same stresses and primary
+// fabric. The PF difference is printed; it must stay within 5 percentage points, the
+// scatter of a specimen this size (docs/lammps.md: rounding-level changes alone moved
+// SoilFabric's own PF by 3 points on 595 grains). Exits with 77 (CTest: skipped, never
+// passed) when lmp is missing.
 #include <QtTest>
 
 #include <QJsonArray>
@@ -50,13 +53,13 @@ class TestLammpsRoundTrip : public QObject {
   void lammpsCompactionGivesTheSamePrimaryFabric() {
     QTemporaryDir tmp;
     const QString cli = SOILFABRIC_CLI_PATH;
-    // The default grading in an 8 mm box (595 grains), without rolling resistance, which
+    // The default grading in a 10 mm box (1161 grains), without rolling resistance, which
     // gran/hooke/history does not have.
     QFile in(QString(SOILFABRIC_SOURCE_DIR) + "/resources/scenes/default.json");
     QVERIFY(in.open(QIODevice::ReadOnly));
     QJsonObject scene = QJsonDocument::fromJson(in.readAll()).object();
     QJsonObject specimen = scene["specimen"].toObject();
-    specimen["container"] = QJsonObject{{"box", QJsonArray{0.008, 0.008, 0.008}}};
+    specimen["container"] = QJsonObject{{"box", QJsonArray{0.01, 0.01, 0.01}}};
     scene["specimen"] = specimen;
     QJsonObject contact = scene["contact"].toObject();
     contact["beta"] = 0.0;
@@ -93,12 +96,17 @@ class TestLammpsRoundTrip : public QObject {
                 100 * a.pfFractionNumber(), 100 * b.pfFractionNumber(), d_number);
     std::printf("PF by mass:   SoilFabric %.2f %%, LAMMPS %.2f %% (difference %+.2f pp)\n",
                 100 * a.pfFractionMass(), 100 * b.pfFractionMass(), d_mass);
-    std::printf("Base stress:  SoilFabric %.0f Pa, LAMMPS %.0f Pa; coordination %.3f / %.3f\n",
-                base_ours, base_theirs, a.coordination_number, b.coordination_number);
+    std::printf(
+        "Base stress:  SoilFabric %.0f Pa, LAMMPS %.0f Pa; coordination %.3f / %.3f; "
+        "mean normal force %.4g / %.4g N\n",
+        base_ours, base_theirs, a.coordination_number, b.coordination_number, a.forces.mean,
+        b.forces.mean);
     QVERIFY(a.pfFractionNumber() > 0.1);  // a loaded specimen, not a trivial agreement
-    QVERIFY(std::abs(d_number) <= 2.0);
-    QVERIFY(std::abs(d_mass) <= 2.0);
+    QVERIFY(std::abs(d_number) <= 5.0);
+    QVERIFY(std::abs(d_mass) <= 5.0);
     QVERIFY(std::abs(base_theirs - base_ours) <= 0.05 * base_ours);
+    // Forces read back at their size (a factor lost in the import would show here).
+    QVERIFY(std::abs(b.forces.mean - a.forces.mean) <= 0.1 * a.forces.mean);
   }
 };
 
