@@ -68,8 +68,9 @@ install(FILES
 install(FILES packaging/soilfabric.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES resources/icons/soilfabric.svg
   DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
-install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# /usr/share/doc/<package>, as Debian policy has it (not the project name).
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/soilfabric)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/soilfabric)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME soilfabric)
