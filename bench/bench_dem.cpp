@@ -62,10 +62,7 @@ void writeLammpsBench(const std::string& dir, const ParticleSet& p, const Contai
   const Vec3 margin = Vec3::Constant(2.0 * r_max);
   writeTextFileAtomically(dir + "/bench.data",
                           lammpsDataFile(p, lo - margin, hi + margin, types, std::nullopt));
-  const auto law = [](const dem::ContactParameters& c) {
-    return "hooke/history " + num(c.kn) + " " + num(c.kt) + " " + num(c.gn) + " " + num(c.gt) +
-           " " + num(c.mu) + " 1";
-  };
+  const auto law = [](const dem::ContactParameters& c) { return lammpsHookeLaw(c, c.gn); };
   std::string d =
       "# bench_dem's scene for LAMMPS (SI): run with lmp -in in.bench\n"
       "units si\natom_style sphere\nboundary f f f\ncomm_modify vel yes\n"

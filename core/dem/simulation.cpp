@@ -179,28 +179,6 @@ SimulationCheckpoint Simulation::checkpoint() const {
   return c;
 }
 
-bool SimulationCheckpoint::operator==(const SimulationCheckpoint& o) const {
-  const auto sameWalls = [](const std::vector<Wall>& a, const std::vector<Wall>& b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t w = 0; w < a.size(); ++w) {
-      if (a[w].point != b[w].point || a[w].normal != b[w].normal ||
-          a[w].velocity != b[w].velocity || a[w].servo.has_value() != b[w].servo.has_value())
-        return false;
-      if (a[w].servo &&
-          (a[w].servo->target_force != b[w].servo->target_force ||
-           a[w].servo->gain != b[w].servo->gain || a[w].servo->max_speed != b[w].servo->max_speed))
-        return false;
-    }
-    return true;
-  };
-  return particles == o.particles && id_of == o.id_of && force == o.force && torque == o.torque &&
-         sameWalls(walls, o.walls) && wall_force == o.wall_force && pair_i == o.pair_i &&
-         pair_j == o.pair_j && shear == o.shear && rolling == o.rolling &&
-         wall_shear == o.wall_shear && wall_rolling == o.wall_rolling && built_at == o.built_at &&
-         energy_start == o.energy_start && wall_work == o.wall_work &&
-         wall_work_gross == o.wall_work_gross && time == o.time && steps == o.steps;
-}
-
 void Simulation::setUpParticles() {
   const std::size_t n = p_.size();
   mass_.resize(n);

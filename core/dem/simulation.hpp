@@ -33,6 +33,7 @@ struct WallServo {
   double target_force = 0.0;  ///< Normal load to hold (N), > 0 presses on the particles.
   double gain = 0.2;          ///< Fraction of the load error corrected per step (-), (0, 1].
   double max_speed = 0.1;     ///< Speed limit of the wall (m/s), > 0.
+  bool operator==(const WallServo&) const = default;
 };
 
 /// A plane wall; particles live on the side its unit normal points to.
@@ -41,6 +42,7 @@ struct Wall {
   Vec3 normal = Vec3::UnitZ();     ///< Unit normal towards the particles (-).
   Vec3 velocity = Vec3::Zero();    ///< Wall velocity (m/s); set by the servo when there is one.
   std::optional<WallServo> servo;  ///< Force control; none: the wall keeps `velocity`.
+  bool operator==(const Wall&) const = default;
 };
 
 /// What a scene's contacts need, known when the simulation starts: the force loop is
@@ -84,7 +86,7 @@ struct SimulationCheckpoint {
   double energy_start = 0.0, wall_work = 0.0, wall_work_gross = 0.0;  ///< J, for the guard
   double time = 0.0;                                                  ///< s
   std::int64_t steps = 0;
-  bool operator==(const SimulationCheckpoint&) const;
+  bool operator==(const SimulationCheckpoint&) const = default;
 };
 
 /// Outcome of step().

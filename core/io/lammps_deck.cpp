@@ -39,12 +39,6 @@ std::string forceColumn(const WallFix& w) {
   return std::string("f_") + w.id + "[" + std::to_string(w.axis + 2) + "]";
 }
 
-// "hooke/history Kn Kt gamma_n gamma_t mu 1": the law both pair and wall styles take.
-std::string hookeArguments(const dem::ContactParameters& c, double gn) {
-  return "hooke/history " + num(c.kn) + " " + num(c.kt) + " " + num(gn) + " " + num(c.gt) + " " +
-         num(c.mu) + " 1";
-}
-
 // Typical effective mass of a pair (kg): two grains of the mean mass. Used to turn a
 // restitution coefficient into the single damping rate gran/hooke/history takes.
 double typicalPairMass(const ParticleSet& p) {
@@ -121,9 +115,9 @@ std::string deckFile(const DeckInputs& in) {
   d += "timestep " + num(in.dt) + "\n\n";
 
   d += "# Contact law (method.md section 3): Kn, Kt (N/m), Gn, Gt (1/s, times m_eff), mu.\n";
-  d += "pair_style gran/" + hookeArguments(pc, in.gn_particle) +
+  d += "pair_style gran/" + lammpsHookeLaw(pc, in.gn_particle) +
        (pc.tension ? "" : " limit_damping") + "\npair_coeff * *\n";
-  const std::string wall_law = hookeArguments(wc, in.gn_wall);
+  const std::string wall_law = lammpsHookeLaw(wc, in.gn_wall);
   for (const WallFix& w : kWallFixes) {
     if (w.axis == 2 && w.upper) continue;  // the piston is a moving region, below
     static const char* planes[] = {"xplane", "yplane", "zplane"};
@@ -279,6 +273,11 @@ std::string deckFile(const DeckInputs& in) {
 }
 
 }  // namespace
+
+std::string lammpsHookeLaw(const dem::ContactParameters& c, double gn) {
+  return "hooke/history " + num(c.kn) + " " + num(c.kt) + " " + num(gn) + " " + num(c.gt) + " " +
+         num(c.mu) + " 1";
+}
 
 std::string lammpsDataFile(const ParticleSet& p, const Vec3& lo, const Vec3& hi, int grain_types,
                            const std::optional<Vec3>& marker) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/contact_parameters.hpp"
 #include "io/result_file.hpp"
 #include "scene/scene.hpp"
 
@@ -37,6 +38,10 @@ struct LammpsExport {
   /// without them.
   std::vector<std::string> differences;
 };
+
+/// "hooke/history Kn Kt Gn Gt mu 1": the law of `c` as pair gran/hooke/history and fix
+/// wall/gran take it, with normal damping `gn` (1/s, times the effective mass).
+std::string lammpsHookeLaw(const dem::ContactParameters& c, double gn);
 
 /// A LAMMPS data file (atom_style sphere, SI) of `particles` in the box [lo, hi] (m):
 /// atom i + 1 of type interval + 1 (`grain_types` for a grain of no interval), with

@@ -86,16 +86,17 @@ std::string_view expectLine(LineReader& in, const char* what) {
   return line;
 }
 
-std::vector<std::string_view> words(std::string_view line) {
-  std::vector<std::string_view> out;
+// Calls `word` with every blank-separated word of `line`, left to right.
+template <typename Word>
+void forEachWord(std::string_view line, Word&& word) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    while (i < line.size() && blank(line[i])) ++i;
     const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-    if (i > start) out.push_back(line.substr(start, i - start));
+    while (i < line.size() && !blank(line[i])) ++i;
+    if (i > start) word(line.substr(start, i - start));
   }
-  return out;
 }
 
 template <typename T>
@@ -128,7 +129,8 @@ LammpsDumpHeader readLammpsDump(const std::string& path, const std::vector<std::
   if (!line.starts_with("ITEM: BOX BOUNDS")) throw dumpError(in, "expected \"ITEM: BOX BOUNDS\"");
   for (int axis = 0; axis < 3; ++axis) expectLine(in, "the box bounds");
   line = expectLine(in, "the column names");
-  const std::vector<std::string_view> items = words(line);
+  std::vector<std::string_view> items;
+  forEachWord(line, [&](std::string_view w) { items.push_back(w); });
   if (items.size() < 2 || items[0] != "ITEM:" || (items[1] != "ATOMS" && items[1] != "ENTRIES")) {
     throw dumpError(in, "expected \"ITEM: ATOMS ...\" or \"ITEM: ENTRIES ...\"");
   }
@@ -159,18 +161,13 @@ LammpsDumpHeader readLammpsDump(const std::string& path, const std::vector<std::
     if (rows == header.rows)
       throw dumpError(in, "has more rows than the " + std::to_string(header.rows) +
                               " its header announces (one snapshot per file)");
-    std::size_t column = 0, i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-      if (i == line.size()) break;
-      const std::size_t start = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    std::size_t column = 0;
+    forEachWord(line, [&](std::string_view word) {
       if (column < target.size() && target[column] >= 0) {
-        values[static_cast<std::size_t>(target[column])] =
-            parseNumber<double>(in, line.substr(start, i - start), "value");
+        values[static_cast<std::size_t>(target[column])] = parseNumber<double>(in, word, "value");
       }
       ++column;
-    }
+    });
     if (column != header.columns.size()) {
       throw dumpError(in, "has " + std::to_string(column) + " values for " +
                               std::to_string(header.columns.size()) + " columns");
