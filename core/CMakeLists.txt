@@ -51,6 +51,7 @@ add_library(soilfabric_core STATIC
   io/lammps_import.cpp
   model/contact_set.cpp
   model/particle_set.cpp
+  model/recorded_frame.cpp
   oedometer/compaction.cpp
   packing/column_densification.cpp
   packing/packing_measures.cpp

@@ -60,6 +60,22 @@ soilfabric_add_qtest(test_lammps_round_trip SOURCES app/test_lammps_round_trip.c
   LIBS soilfabric_core LABELS validation)
 add_dependencies(test_lammps_round_trip soilfabric-cli)
 set_tests_properties(test_lammps_round_trip PROPERTIES SKIP_RETURN_CODE 77)
+# The Xdmf 3 library (libxdmf-dev), its serial build (the HDF5 core links): the XDMF reader
+# the .xdmf companions are opened with. Debian's VTK 9.1 has no XDMF module.
+find_path(XDMF_INCLUDE_DIR XdmfReader.hpp)
+find_library(XDMF_LIBRARY Xdmf PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/xdmf/serial
+  NO_DEFAULT_PATH)
+find_library(XDMF_CORE_LIBRARY XdmfCore PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/xdmf/serial
+  NO_DEFAULT_PATH)
+find_package(LibXml2)
+if(NOT XDMF_INCLUDE_DIR OR NOT XDMF_LIBRARY OR NOT XDMF_CORE_LIBRARY OR NOT LibXml2_FOUND)
+  message(FATAL_ERROR "The tests need the Xdmf 3 library and libxml2: apt-get install "
+    "libxdmf-dev libxml2-dev (packaging/install-deps.sh installs every dependency)")
+endif()
+soilfabric_add_qtest(test_xdmf_reader SOURCES app/test_xdmf_reader.cpp
+  LIBS soilfabric_core ${XDMF_LIBRARY} ${XDMF_CORE_LIBRARY} LibXml2::LibXml2 LABELS validation)
+target_include_directories(test_xdmf_reader SYSTEM PRIVATE ${XDMF_INCLUDE_DIR})
+add_dependencies(test_xdmf_reader soilfabric-cli)
 soilfabric_add_qtest(test_render_info SOURCES render/test_render_info.cpp
   LIBS soilfabric_render LABELS render)
 soilfabric_add_qtest(test_scene_content SOURCES render/test_scene_content.cpp

@@ -257,6 +257,11 @@ std::vector<std::int32_t> readInt32s(hid_t parent, const std::string& name, std:
   return readTyped<std::int32_t>(parent, name, rows, 1, H5T_NATIVE_INT32, context);
 }
 
+std::vector<std::int32_t> readInt32Table(hid_t parent, const std::string& name, std::size_t rows,
+                                         std::size_t columns, const std::string& context) {
+  return readTyped<std::int32_t>(parent, name, rows, columns, H5T_NATIVE_INT32, context);
+}
+
 std::vector<std::int8_t> readInt8s(hid_t parent, const std::string& name, std::size_t rows,
                                    const std::string& context) {
   return readTyped<std::int8_t>(parent, name, rows, 1, H5T_NATIVE_INT8, context);

@@ -86,6 +86,9 @@ std::vector<std::int64_t> readInt64s(hid_t parent, const std::string& name, std:
                                      const std::string& context);
 std::vector<std::int32_t> readInt32s(hid_t parent, const std::string& name, std::size_t rows,
                                      const std::string& context);
+/// An int32 table of exactly `rows` (or kAnyRows) x `columns` values, row-major.
+std::vector<std::int32_t> readInt32Table(hid_t parent, const std::string& name, std::size_t rows,
+                                         std::size_t columns, const std::string& context);
 std::vector<std::int8_t> readInt8s(hid_t parent, const std::string& name, std::size_t rows,
                                    const std::string& context);
 /// Number of columns of a dataset (1 for a 1-D one). Throws InputError naming `context`

@@ -255,6 +255,13 @@ void writeResultFile(const std::string& path, const ResultFile& result) {
   if (!result.particles.consistent()) {
     throw InputError("particles: arrays of different lengths cannot be written to " + path);
   }
+  for (const RecordedFrame& f : result.frames) {
+    if (f.position.size() != result.particles.size()) {
+      throw InputError("frames: a frame of " + std::to_string(f.position.size()) +
+                       " particles cannot be written beside " +
+                       std::to_string(result.particles.size()) + " particles to " + path);
+    }
+  }
   hdf5::QuietErrors quiet;
   AtomicFileWrite atomic(path);
   {
@@ -268,6 +275,7 @@ void writeResultFile(const std::string& path, const ResultFile& result) {
     writeParticles(file.get(), result.particles);
     if (!result.contacts.empty()) writeContacts(file.get(), result.contacts);
     if (!result.time_series.time.empty()) writeTimeSeries(file.get(), result.time_series);
+    if (!result.frames.empty()) result_groups::writeFrames(file.get(), result.frames);
     if (!result.packing_report_json.empty())
       writeReportGroup(file.get(), "packing", result.packing_report_json,
                        {"porosity", "core_porosity", "shell_porosity", "wall_layer_porosity",
@@ -308,6 +316,8 @@ ResultFile readResultFile(const std::string& path) {
     result.contacts = readContacts(file.get(), path, result.particles.size());
   if (hdf5::exists(file.get(), "time_series"))
     result.time_series = readTimeSeries(file.get(), path);
+  if (hdf5::exists(file.get(), "frames"))
+    result.frames = result_groups::readFrames(file.get(), result.particles.size(), path);
   if (hdf5::exists(file.get(), "packing"))
     result.packing_report_json = readReportGroup(file.get(), "packing", path);
   if (hdf5::exists(file.get(), "walls")) result.walls = readWalls(file.get(), path);

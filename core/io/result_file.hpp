@@ -10,6 +10,7 @@
 #include "gsd/gsd_report.hpp"
 #include "model/contact_set.hpp"
 #include "model/particle_set.hpp"
+#include "model/recorded_frame.hpp"
 #include "model/wall_state.hpp"
 
 namespace soilfabric {
@@ -30,6 +31,9 @@ struct ResultFile {
   std::vector<ContactRow> contacts;  ///< Contacts of the final state (after a simulation).
   TimeSeries time_series;            ///< Energy and stress history (after a simulation).
   std::vector<WallState> walls;      ///< Walls of the final state (after a simulation).
+  /// Frames over time (after a simulation), stored as /frames; each has one position and
+  /// velocity per particle.
+  std::vector<RecordedFrame> frames;
   /// How the compaction ended ("settled", "time-limit", "cancelled") and why, in a
   /// sentence; empty for other stages.
   std::string compaction_end, compaction_end_reason;

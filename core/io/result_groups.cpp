@@ -1,6 +1,7 @@
 #include "io/result_groups.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "common/error.hpp"
 
@@ -110,6 +111,76 @@ TimeSeries readTimeSeries(hid_t file, const std::string& context) {
     s.wall_load = hdf5::readDoubles(group.get(), "wall_load", s.time.size(), s.wall_count, where);
   }
   return s;
+}
+
+std::string frameGroupName(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06zu", index);
+  return name;
+}
+
+void writeFrames(hid_t file, const std::vector<RecordedFrame>& frames) {
+  hdf5::Handle group = hdf5::createGroup(file, "frames");
+  std::vector<double> times;
+  for (const RecordedFrame& f : frames) times.push_back(f.time);
+  hdf5::writeDoubles(group.get(), "time", times.data(), times.size(), 1, "s");
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const RecordedFrame& f = frames[k];
+    if (f.pair_nodes.size() != 2 * f.pair_fn.size() || f.pair_ft.size() != f.pair_fn.size() ||
+        f.velocity.size() != f.position.size() || f.angular_velocity.size() != f.position.size()) {
+      throw InputError("frame " + std::to_string(k) + ": arrays of different lengths");
+    }
+    hdf5::Handle g = hdf5::createGroup(group.get(), frameGroupName(k));
+    const std::size_t n = f.position.size(), m = f.pair_fn.size();
+    hdf5::writeDoubles(g.get(), "position", flatten(f.position).data(), n, 3, "m");
+    hdf5::writeDoubles(g.get(), "velocity", flatten(f.velocity).data(), n, 3, "m/s");
+    hdf5::writeDoubles(g.get(), "angular_velocity", flatten(f.angular_velocity).data(), n, 3,
+                       "rad/s");
+    hdf5::writeInt32Table(g.get(), "pair_nodes", f.pair_nodes.data(), m, 2, "particle id");
+    hdf5::writeDoubles(g.get(), "pair_fn", f.pair_fn.data(), m, 1, "N");
+    hdf5::writeDoubles(g.get(), "pair_ft", f.pair_ft.data(), m, 1, "N");
+  }
+}
+
+std::vector<RecordedFrame> readFrames(hid_t file, std::size_t particles,
+                                      const std::string& context) {
+  hdf5::Handle group = hdf5::openGroup(file, "frames", context);
+  const std::vector<double> times =
+      hdf5::readDoubles(group.get(), "time", hdf5::kAnyRows, 1, context + " /frames");
+  std::vector<RecordedFrame> frames(times.size());
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const std::string name = frameGroupName(k);
+    const std::string where = context + " /frames/" + name;
+    RecordedFrame& f = frames[k];
+    if (!std::isfinite(times[k]) || (k > 0 && times[k] < times[k - 1])) {
+      throw InputError(where + ": time " + std::to_string(times[k]) +
+                       " is not finite or goes back");
+    }
+    f.time = times[k];
+    hdf5::Handle g = hdf5::openGroup(group.get(), name, where);
+    f.position = unflatten(hdf5::readDoubles(g.get(), "position", particles, 3, where));
+    f.velocity = unflatten(hdf5::readDoubles(g.get(), "velocity", particles, 3, where));
+    f.angular_velocity =
+        unflatten(hdf5::readDoubles(g.get(), "angular_velocity", particles, 3, where));
+    f.pair_fn = hdf5::readDoubles(g.get(), "pair_fn", hdf5::kAnyRows, 1, where);
+    f.pair_ft = hdf5::readDoubles(g.get(), "pair_ft", f.pair_fn.size(), 1, where);
+    f.pair_nodes = hdf5::readInt32Table(g.get(), "pair_nodes", f.pair_fn.size(), 2, where);
+    for (std::size_t i = 0; i < particles; ++i) {
+      if (!f.position[i].allFinite() || !f.velocity[i].allFinite() ||
+          !f.angular_velocity[i].allFinite())
+        throw InputError(where + ": particle " + std::to_string(i) + " has a non-finite state");
+    }
+    for (std::size_t c = 0; c < f.pair_fn.size(); ++c) {
+      const std::int32_t a = f.pair_nodes[2 * c], b = f.pair_nodes[2 * c + 1];
+      if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= particles ||
+          static_cast<std::size_t>(b) >= particles || !std::isfinite(f.pair_fn[c]) ||
+          !std::isfinite(f.pair_ft[c])) {
+        throw InputError(where + ": contact " + std::to_string(c) +
+                         " names no particle or has a non-finite force");
+      }
+    }
+  }
+  return frames;
 }
 
 }  // namespace soilfabric::result_groups

@@ -46,6 +46,7 @@ CompactedState compactSpecimen(const Scene& scene, const ResultFile& specimen,
   state.contacts = std::move(run.contacts);
   state.walls = std::move(run.walls);
   state.time_series = std::move(run.series);
+  state.frames = std::move(run.frames);
   state.compaction_end = oedometer::compactionEndName(run.end);
   state.compaction_end_reason = run.end_reason;
   out.steps = run.steps;

@@ -90,8 +90,11 @@ struct TimeSection {
   double dt_safety = 0.1;             ///< Auto step as a fraction of sqrt(m_min / k_max) (-).
   double t_end = 0.012;               ///< Duration (s); ignored when steps is set.
   std::optional<std::int64_t> steps;  ///< Duration as a number of steps instead of t_end.
-  double output_every = 3.2e-4;       ///< Interval between stored frames (s).
-  bool dt_check_warn = false;         ///< false: a step above the stable limit is an error.
+  double output_every = 3.2e-4;       ///< Interval between time-series samples (s).
+  /// Interval between the frames a result file keeps (s), rounded to a whole number of
+  /// output intervals; 0 keeps none. The first and the final state are always kept.
+  double frame_every = 3.2e-4;
+  bool dt_check_warn = false;  ///< false: a step above the stable limit is an error.
   bool operator==(const TimeSection&) const = default;
 };
 

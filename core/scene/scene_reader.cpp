@@ -197,6 +197,7 @@ TimeSection readTime(const json& node) {
                             "give either time.t_end or time.steps, not both");
   }
   t.output_every = f.number("output_every", t.output_every, NumberRange::positive(), "s");
+  t.frame_every = f.number("frame_every", t.frame_every, NumberRange::nonNegative(), "s");
   t.dt_check_warn = f.choice("dt_check", "error", {"error", "warn"}) == "warn";
   f.rejectUnknownKeys();
   return t;

@@ -45,6 +45,7 @@ json timeToJson(const TimeSection& t) {
   json out = {{"dt", t.dt ? json(*t.dt) : json("auto")},
               {"dt_safety", t.dt_safety},
               {"output_every", t.output_every},
+              {"frame_every", t.frame_every},
               {"dt_check", t.dt_check_warn ? "warn" : "error"}};
   if (t.steps) {
     out["steps"] = *t.steps;

@@ -221,7 +221,7 @@ class TestCli : public QObject {
       "particles": [{"x": [0, 0, 0.0011], "radius": 0.001, "v": [0, 0, -0.5]}],
       "walls": [{"point": [0, 0, 0], "normal": [0, 0, 1]}],
       "contact": {"restitution": 0.5, "tension": true},
-      "time": {"t_end": 0.001, "output_every": 1e-4, "dt_safety": 0.01}})");
+      "time": {"t_end": 0.001, "output_every": 1e-4, "frame_every": 4e-4, "dt_safety": 0.01}})");
     const CliResult r =
         runCli({"simulate", scene, "--out", dir.filePath("s.h5"), "--trace", dir.filePath("t.csv"),
                 "--trace-contacts", dir.filePath("c.csv"), "--csv", dir.filePath("csv")});
@@ -241,6 +241,12 @@ class TestCli : public QObject {
         soilfabric::readResultFile(dir.filePath("s.h5").toStdString());
     QCOMPARE(state.stage, std::string("simulation"));
     QCOMPARE(state.time_series.time.size(), std::size_t{11});
+    // Frames at t = 0, 0.4 ms, 0.8 ms and the final 1 ms, the last one the final state.
+    const std::vector<double>& t = state.time_series.time;
+    QCOMPARE(state.frames.size(), std::size_t{4});
+    for (std::size_t k = 0; k < 4; ++k)
+      QCOMPARE(state.frames[k].time, t[std::min<std::size_t>(4 * k, 10)]);
+    QCOMPARE(state.frames.back().position, state.particles.position);
     QVERIFY(QFile::exists(dir.filePath("csv/contacts.csv")));
   }
 

@@ -5,6 +5,7 @@
 #include <hdf5.h>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QThread>
 #include <QXmlStreamReader>
@@ -43,6 +44,11 @@ ResultFile sampleResult(std::size_t n) {
     r.time_series.kinetic_energy.push_back(1e-6 / (k + 1));
     r.time_series.elastic_energy.push_back(1e-7 * k);
   }
+  // Two frames: the first with the contacts, the last without any.
+  r.frames.push_back(recordFrame(0.0, r.particles, r.contacts));
+  ParticleSet moved = r.particles;
+  for (Vec3& p : moved.position) p *= 0.9;
+  r.frames.push_back(recordFrame(4e-4, moved, {}));
   return r;
 }
 
@@ -53,6 +59,47 @@ QString readError(const QString& path) {
     return e.what();
   }
   return {};
+}
+
+struct XdmfCount {
+  int grids = 0, items = 0;
+  QStringList polylines;  // NumberOfElements of each line topology
+};
+
+// Writes `r` to `h5` and walks its XDMF companion, checking that every data item names a
+// dataset of the file beside it with the declared size.
+XdmfCount checkXdmf(const QString& h5, const ResultFile& r) {
+  writeResultFile(h5.toStdString(), r);
+  XdmfCount count;
+  QFile xml(QString(h5).replace(".h5", ".xdmf"));
+  if (!xml.open(QIODevice::ReadOnly)) return count;
+  QXmlStreamReader reader(&xml);
+  hid_t file = H5Fopen(h5.toStdString().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  while (file >= 0 && !reader.atEnd()) {
+    reader.readNext();
+    if (!reader.isStartElement()) continue;
+    if (reader.name() == QString("Grid")) ++count.grids;
+    if (reader.name() == QString("Topology") &&
+        reader.attributes().value("TopologyType") == QString("Polyline"))
+      count.polylines << reader.attributes().value("NumberOfElements").toString();
+    if (reader.name() != QString("DataItem")) continue;
+    qint64 expected = 1;
+    for (const QString& d : reader.attributes().value("Dimensions").toString().split(' '))
+      expected *= d.toLongLong();
+    const QStringList where = reader.readElementText().trimmed().split(':');
+    if (where.size() != 2 || where[0] != QFileInfo(h5).fileName()) break;
+    const hid_t set = H5Dopen2(file, where[1].toStdString().c_str(), H5P_DEFAULT);
+    if (set < 0) break;
+    const hid_t space = H5Dget_space(set);
+    const bool size_ok = H5Sget_simple_extent_npoints(space) == expected;
+    H5Sclose(space);
+    H5Dclose(set);
+    if (!size_ok) break;
+    ++count.items;
+  }
+  if (file >= 0) H5Fclose(file);
+  if (reader.hasError()) count.grids = -1;
+  return count;
 }
 
 }  // namespace
@@ -69,6 +116,7 @@ class TestResultFile : public QObject {
     QVERIFY(back.particles == written.particles);  // bitwise, every array
     QVERIFY(back.contacts == written.contacts);
     QVERIFY(back.time_series == written.time_series);
+    QVERIFY(back.frames == written.frames);
     QCOMPARE(back.stage, written.stage);
     QCOMPARE(back.scene_json, written.scene_json);
     QCOMPARE(QString::fromStdString(back.program_version).isEmpty(), false);
@@ -197,45 +245,43 @@ class TestResultFile : public QObject {
     // Every DataItem names the HDF5 file beside it, a dataset in it, and that dataset's
     // size; the contact lines are the particle-particle contacts only.
     QTemporaryDir dir;
-    const ResultFile r = sampleResult(200);
-    const std::string h5 = dir.filePath("state.h5").toStdString();
-    writeResultFile(h5, r);
-    QFile xml(dir.filePath("state.xdmf"));
-    QVERIFY(xml.open(QIODevice::ReadOnly));
-    QXmlStreamReader reader(&xml);
-    hid_t file = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    QVERIFY(file >= 0);
-    int items = 0, grids = 0;
-    QString topology_elements;
-    while (!reader.atEnd()) {
-      reader.readNext();
-      if (!reader.isStartElement()) continue;
-      if (reader.name() == QString("Grid")) ++grids;
-      if (reader.name() == QString("Topology") &&
-          reader.attributes().value("TopologyType") == QString("Polyline"))
-        topology_elements = reader.attributes().value("NumberOfElements").toString();
-      if (reader.name() != QString("DataItem")) continue;
-      qint64 expected = 1;
-      for (const QString& d : reader.attributes().value("Dimensions").toString().split(' '))
-        expected *= d.toLongLong();
-      const QStringList where = reader.readElementText().trimmed().split(':');
-      QCOMPARE(where.size(), 2);
-      QCOMPARE(where[0], QString("state.h5"));
-      const hid_t set = H5Dopen2(file, where[1].toStdString().c_str(), H5P_DEFAULT);
-      QVERIFY2(set >= 0, qPrintable(where[1]));
-      const hid_t space = H5Dget_space(set);
-      QCOMPARE(static_cast<qint64>(H5Sget_simple_extent_npoints(space)), expected);
-      H5Sclose(space);
-      H5Dclose(set);
-      ++items;
-    }
-    H5Fclose(file);
-    QVERIFY(!reader.hasError());
-    QCOMPARE(grids, 2);
-    QCOMPARE(items, 11);  // particles: geometry + 6 arrays; contacts: cells, geometry, fn, ft
+    const ResultFile with_frames = sampleResult(200);
+    ResultFile final_only = with_frames;
+    final_only.frames.clear();
     std::size_t pairs = 0;
-    for (const ContactRow& c : r.contacts) pairs += c.b >= 0 ? 1 : 0;
-    QCOMPARE(topology_elements.toULongLong(), static_cast<qulonglong>(pairs));
+    for (const ContactRow& c : with_frames.contacts) pairs += c.b >= 0 ? 1 : 0;
+    // The final state alone: grids particles (geometry + 6 arrays) and contacts (cells,
+    // geometry, fn, ft).
+    const XdmfCount final_grids = checkXdmf(dir.filePath("final.h5"), final_only);
+    QCOMPARE(final_grids.grids, 2);
+    QCOMPARE(final_grids.items, 7 + 4);
+    QCOMPARE(final_grids.polylines, QStringList{QString::number(pairs)});
+    // With frames: the same grids as temporal collections, particles with both frames and
+    // contacts with the one frame that has any.
+    const XdmfCount frame_grids = checkXdmf(dir.filePath("frames.h5"), with_frames);
+    QCOMPARE(frame_grids.grids, 1 + 2 + 1 + 1);
+    QCOMPARE(frame_grids.items, 2 * 7 + 4);
+    QCOMPARE(frame_grids.polylines, QStringList{QString::number(pairs)});
+  }
+
+  void impossibleFramesAreRefused() {
+    // A frame contact naming no particle, and frames whose time goes back.
+    QTemporaryDir dir;
+    ResultFile bad_id = sampleResult(20);
+    bad_id.frames[1].pair_nodes = {0, 20};
+    bad_id.frames[1].pair_fn = {1.0};
+    bad_id.frames[1].pair_ft = {0.0};
+    writeResultFile(dir.filePath("id.h5").toStdString(), bad_id);
+    QVERIFY2(readError(dir.filePath("id.h5")).contains("/frames/frame_000001: contact 0"),
+             qPrintable(readError(dir.filePath("id.h5"))));
+    ResultFile backwards = sampleResult(20);
+    backwards.frames[1].time = -1.0;
+    writeResultFile(dir.filePath("time.h5").toStdString(), backwards);
+    QVERIFY(readError(dir.filePath("time.h5")).contains("goes back"));
+    ResultFile short_frame = sampleResult(20);
+    short_frame.frames[0].position.pop_back();
+    QVERIFY_THROWS_EXCEPTION(InputError,
+                             writeResultFile(dir.filePath("short.h5").toStdString(), short_frame));
   }
 
   void particlesCsvHasTheInterfaceHeaderAndRoundTripNumbers() {

@@ -1,6 +1,6 @@
 // Oedometric compaction: the stress servo reaches and holds its target within the
 // tolerance, staged loading, velocity-driven piston, the time limit, bad input, and
-// identical results on a rerun.
+// identical results on a rerun, and the frames it records.
 #include <QtTest>
 
 #include <cmath>
@@ -122,6 +122,30 @@ class TestCompaction : public QObject {
     scene = oedometerScene();
     scene.time.dt = 1e-5;  // far above the stable limit
     QVERIFY_THROWS_EXCEPTION(InputError, compact(cubicStack(), scene));
+  }
+
+  void framesAreRecordedAtTheirIntervalFromFirstToFinalState() {
+    Scene scene = oedometerScene();
+    scene.time.t_end = 1e-4;
+    scene.time.output_every = 1e-5;
+    scene.time.frame_every = 3e-5;  // every third sample
+    const CompactionResult r = compact(cubicStack(), scene);
+    const std::vector<double>& t = r.series.time;
+    QCOMPARE(r.end, CompactionEnd::TimeLimit);
+    QCOMPARE(t.size(), std::size_t{11});                                   // 0, 10 us, ..., 100 us
+    const std::vector<double> expected = {t[0], t[3], t[6], t[9], t[10]};  // and the final
+    QCOMPARE(r.frames.size(), expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) QCOMPARE(r.frames[k].time, expected[k]);
+    QCOMPARE(r.frames.front().position, cubicStack().position);
+    QCOMPARE(r.frames.back().position, r.particles.position);
+    QCOMPARE(r.frames.back().velocity, r.particles.velocity);
+    // The final frame's lines are the final particle-particle contacts.
+    std::size_t pairs = 0;
+    for (const ContactRow& c : r.contacts) pairs += c.b >= 0 ? 1 : 0;
+    QCOMPARE(r.frames.back().pair_fn.size(), pairs);
+    QVERIFY(pairs > 0);
+    scene.time.frame_every = 0.0;
+    QVERIFY(compact(cubicStack(), scene).frames.empty());
   }
 
   void rerunGivesIdenticalSeries() {

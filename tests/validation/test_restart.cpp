@@ -47,7 +47,8 @@ bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
 
 bool sameResult(const CompactionResult& a, const CompactionResult& b) {
   bool same = a.particles == b.particles && a.contacts == b.contacts && a.series == b.series &&
-              a.end == b.end && a.end_reason == b.end_reason && a.steps == b.steps;
+              a.frames == b.frames && a.end == b.end && a.end_reason == b.end_reason &&
+              a.steps == b.steps;
   for (std::size_t i = 0; same && i < a.particles.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       same = same && sameBits({a.particles.position[i][k], a.particles.velocity[i][k]},
@@ -80,6 +81,7 @@ class TestRestart : public QObject {
     QVERIFY(taken.has_value());
     QVERIFY(taken->simulation.steps > 0 && taken->simulation.steps < whole.steps);
     QVERIFY(!taken->simulation.pair_i.empty());
+    QVERIFY(!taken->frames.empty() && taken->frames.size() < whole.frames.size());
     const CompactionResult resumed = resumeCompaction(specimen(), scene, *taken);
     QVERIFY(sameResult(whole, resumed));
     // Taken in the second stage as well.
