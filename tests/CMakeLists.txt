@@ -1,5 +1,5 @@
 # Qt Test suites, one executable per topic, registered with CTest and labelled
-# (unit, validation, regression, render, ui, slow). See docs/TESTING.md.
+# (unit, validation, regression, render, ui, stress, threads). See docs/TESTING.md.
 
 # soilfabric_add_qtest(NAME [OSMESA] SOURCES ... LIBS ... LABELS ... [ENVIRONMENT ...])
 # OSMESA: the test renders off-screen through OSMesa (linked first, see ui/render).
@@ -40,15 +40,17 @@ soilfabric_add_qtest(test_fabric_analysis SOURCES core/test_fabric_analysis.cpp
   LIBS soilfabric_core LABELS unit validation)
 soilfabric_add_qtest(test_study SOURCES core/test_study.cpp
   LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_recorded_frame SOURCES core/test_recorded_frame.cpp
+  LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_compaction SOURCES validation/test_compaction.cpp
-  LIBS soilfabric_core LABELS validation)
+  LIBS soilfabric_core LABELS validation threads)
 soilfabric_add_qtest(test_restart SOURCES validation/test_restart.cpp
   LIBS soilfabric_core LABELS validation regression)
 add_dependencies(test_restart soilfabric-cli)
 soilfabric_add_qtest(test_dem_contact SOURCES validation/test_dem_contact.cpp
-  LIBS soilfabric_core LABELS validation)
+  LIBS soilfabric_core LABELS validation threads)
 soilfabric_add_qtest(test_stability SOURCES stress/test_stability.cpp
-  LIBS soilfabric_core LABELS stress)
+  LIBS soilfabric_core LABELS stress threads)
 soilfabric_add_qtest(test_crash_safety SOURCES app/test_crash_safety.cpp
   LIBS soilfabric_core LABELS stress)
 add_dependencies(test_crash_safety soilfabric-cli)
@@ -90,5 +92,5 @@ if(SOILFABRIC_BUILD_GUI)
   set_tests_properties(gui_version_without_display PROPERTIES LABELS "unit"
     ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=" PASS_REGULAR_EXPRESSION "^soilfabric [0-9]+\\.[0-9]+")
   soilfabric_add_qtest(test_main_window SOURCES ui/test_main_window.cpp
-    LIBS soilfabric_ui LABELS ui)
+    LIBS soilfabric_ui LABELS ui threads)
 endif()

@@ -119,13 +119,10 @@ int runSimulateCommand(const Args& args) {
   ResultFile result;
   result.stage = "simulation";
   result.scene_json = dumpScene(scene);
-  const std::int64_t outputs_per_frame =
-      outputsPerFrame(scene.time.frame_every, scene.time.output_every);
+  FrameRecorder frames(scene.time.frame_every, scene.time.output_every);
   const auto record = [&] {
     const auto sample = static_cast<std::int64_t>(result.time_series.time.size());
-    if (outputs_per_frame > 0 &&
-        (sample % outputs_per_frame == 0 || sim.stepCount() == total_steps))
-      result.frames.push_back(recordFrame(sim.time(), sim.state(), sim.contacts()));
+    if (frames.dueAt(sample)) frames.add(recordFrame(sim.time(), sim.state(), sim.contacts()));
     result.time_series.time.push_back(sim.time());
     result.time_series.kinetic_energy.push_back(sim.kineticEnergy());
     result.time_series.elastic_energy.push_back(sim.elasticEnergy());
@@ -153,6 +150,8 @@ int runSimulateCommand(const Args& args) {
                   formatShort(sim.kineticEnergy()) + " J");
   result.particles = sim.state();
   result.contacts = sim.contacts();
+  frames.addFinal(recordFrame(sim.time(), result.particles, result.contacts));
+  result.frames = std::move(frames.frames);
   writeResultFile(out, result);
   if (trace) trace->commit();
   if (trace_contacts) trace_contacts->commit();

@@ -56,6 +56,8 @@ void writeCheckpointFile(const std::string& path, const CheckpointFile& checkpoi
     hdf5::writeDoubleAttribute(file.get(), "next_check", static_cast<double>(c.next_check));
     if (!c.series.time.empty()) result_groups::writeTimeSeries(file.get(), c.series);
     if (!c.frames.empty()) result_groups::writeFrames(file.get(), c.frames);
+    hdf5::writeDoubleAttribute(file.get(), "outputs_per_frame",
+                               static_cast<double>(c.outputs_per_frame));
 
     hdf5::Handle sim = hdf5::createGroup(file.get(), "simulation");
     result_groups::writeParticles(sim.get(), s.particles);
@@ -149,6 +151,7 @@ CheckpointFile readCheckpointFile(const std::string& path) {
   s.time = hdf5::readDoubleAttribute(sim.get(), "time", where);
   s.steps = readCount(sim.get(), "steps", where);
   if (hdf5::exists(file.get(), "frames")) c.frames = result_groups::readFrames(file.get(), n, path);
+  c.outputs_per_frame = readCount(file.get(), "outputs_per_frame", path);
   return out;
 }
 

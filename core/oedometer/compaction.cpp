@@ -184,19 +184,20 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   result.dt = step.dt;
   result.dt_automatic = step.automatic;
   result.stable_limit = step.stable_limit;
-  const std::int64_t outputs_per_frame =
-      outputsPerFrame(scene.time.frame_every, scene.time.output_every);
-  const auto recordFrameNow = [&] {
-    result.frames.push_back(recordFrame(sim.time(), sim.state(), sim.contacts()));
+  FrameRecorder frames =
+      from != nullptr ? FrameRecorder(from->frames, from->outputs_per_frame, kFrameMemoryBudget)
+                      : FrameRecorder(scene.time.frame_every, scene.time.output_every);
+  const auto sampleNow = [&] {
+    appendSample(result.series, sim, cell, stage, specimen.size());
+    if (frames.dueAt(static_cast<std::int64_t>(result.series.time.size()) - 1))
+      frames.add(recordFrame(sim.time(), sim.state(), sim.contacts()));
+    if (control.output) control.output(sim);
   };
   if (from == nullptr) {
     startStage();
-    appendSample(result.series, sim, cell, stage, specimen.size());
-    if (outputs_per_frame > 0) recordFrameNow();
-    if (control.output) control.output(sim);
+    sampleNow();
   } else {
     result.series = from->series;
-    result.frames = from->frames;
   }
 
   auto last_progress = std::chrono::steady_clock::now();
@@ -211,10 +212,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     const dem::StepStatus status = sim.step(chunk);
     if (!status.ok) throw Error("compaction stopped: " + status.message);
     if (sim.stepCount() == next_output) {
-      appendSample(result.series, sim, cell, stage, specimen.size());
-      const auto sample = static_cast<std::int64_t>(result.series.time.size()) - 1;
-      if (outputs_per_frame > 0 && sample % outputs_per_frame == 0) recordFrameNow();
-      if (control.output) control.output(sim);
+      sampleNow();
       next_output += length.output_every;
     }
     if (control.cancel != nullptr && control.cancel->load()) {
@@ -261,7 +259,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     }
     if (!ended && control.checkpoint && control.checkpoint_due && control.checkpoint_due()) {
       control.checkpoint({sim.checkpoint(), stage, holding, settled_checks, next_output, next_check,
-                          result.series, result.frames});
+                          result.series, frames.frames, frames.outputs_per_frame});
     }
     const auto now = std::chrono::steady_clock::now();
     if ((control.progress || control.live) && (ended || now - last_progress >= kProgressInterval)) {
@@ -292,9 +290,8 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   result.steps = sim.stepCount();
   result.particles = sim.state();
   result.contacts = sim.contacts();
-  if (outputs_per_frame > 0 && result.frames.back().time != sim.time()) {
-    result.frames.push_back(recordFrame(sim.time(), result.particles, result.contacts));
-  }
+  frames.addFinal(recordFrame(sim.time(), result.particles, result.contacts));
+  result.frames = std::move(frames.frames);
   for (std::size_t w = 0; w < sim.walls().size(); ++w) {
     const dem::Wall& wall = sim.walls()[w];
     result.walls.push_back(

@@ -65,13 +65,14 @@ struct CompactionProgress {
 /// from it gives the same bytes as a run never stopped (io/checkpoint_file.hpp stores it).
 struct CompactionCheckpoint {
   dem::SimulationCheckpoint simulation;
-  int stage = 0;                      ///< Current stage, from 0.
-  bool holding = false;               ///< Velocity mode: target reached, piston stopped.
-  int settled_checks = 0;             ///< Settling checks passed in a row.
-  std::int64_t next_output = 0;       ///< Step of the next stored sample.
-  std::int64_t next_check = 0;        ///< Step of the next settling check.
-  TimeSeries series;                  ///< Samples so far.
-  std::vector<RecordedFrame> frames;  ///< Frames so far.
+  int stage = 0;                       ///< Current stage, from 0.
+  bool holding = false;                ///< Velocity mode: target reached, piston stopped.
+  int settled_checks = 0;              ///< Settling checks passed in a row.
+  std::int64_t next_output = 0;        ///< Step of the next stored sample.
+  std::int64_t next_check = 0;         ///< Step of the next settling check.
+  TimeSeries series;                   ///< Samples so far.
+  std::vector<RecordedFrame> frames;   ///< Frames so far.
+  std::int64_t outputs_per_frame = 0;  ///< Samples between frames now (FrameRecorder).
   bool operator==(const CompactionCheckpoint&) const = default;
 };
 
@@ -95,7 +96,8 @@ struct CompactionResult {
   std::vector<ContactRow> contacts;  ///< Final contacts.
   std::vector<WallState> walls;      ///< Final cell walls with their loads and areas.
   TimeSeries series;                 ///< All oedometer columns filled.
-  /// Every time.frame_every, the first and the final state (none if frame_every is 0).
+  /// Every time.frame_every (or a multiple, to stay within kFrameMemoryBudget), the first
+  /// and the final state; none if frame_every is 0.
   std::vector<RecordedFrame> frames;
   CompactionEnd end = CompactionEnd::TimeLimit;
   std::string end_reason;     ///< One sentence: which condition ended the run.

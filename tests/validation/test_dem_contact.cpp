@@ -296,7 +296,9 @@ class TestDemContact : public QObject {
   }
 
   void identicalForOneTwoAndFourThreads() {
-    // 4096 spheres (above the parallel threshold) on a lattice, colliding at random.
+    // 4096 spheres (above the parallel threshold) on a lattice, colliding at random in a
+    // box of six walls: one moving in, one servo-driven, so that every parallel loop
+    // (pairs, wall contacts, integration, servo, rebuild check) runs on 1, 2 and 4 threads.
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     ParticleSet ps;
@@ -305,19 +307,38 @@ class TestDemContact : public QObject {
              -1);  // no overlaps
       ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 0.5;
     }
+    const double lo = -0.6e-3, hi = 15 * 1.05e-3 + 0.6e-3;  // m, 0.1 mm from the largest
+    const std::vector<Wall> box = {
+        {Vec3(lo, 0, 0), Vec3::UnitX(), Vec3::Zero(), {}},
+        {Vec3(hi, 0, 0), -Vec3::UnitX(), Vec3::Zero(), WallServo{0.5, 0.5, 0.05}},
+        {Vec3(0, lo, 0), Vec3::UnitY(), Vec3::Zero(), {}},
+        {Vec3(0, hi, 0), -Vec3::UnitY(), Vec3::Zero(), {}},
+        {Vec3(0, 0, lo), Vec3::UnitZ(), Vec3::Zero(), {}},
+        {Vec3(0, 0, hi), -Vec3::UnitZ(), Vec3(0, 0, -0.05), {}}};
     SimulationSettings s;
     s.dt = 2e-7;
     std::vector<ParticleSet> results;
+    std::vector<std::vector<double>> loads;
+    std::vector<std::vector<Wall>> walls;
     for (int threads : {1, 2, 4}) {
       omp_set_num_threads(threads);
-      Simulation sim(ps, {}, s);
+      Simulation sim(ps, box, s);
+      loads.emplace_back();
       const double start = sim.kineticEnergy();
-      QVERIFY(sim.step(1500).ok);
+      for (int chunk = 0; chunk < 15; ++chunk) {
+        QVERIFY(sim.step(100).ok);
+        for (std::size_t w = 0; w < box.size(); ++w) loads.back().push_back(sim.wallLoad(w));
+      }
       QVERIFY(sim.kineticEnergy() < 0.999 * start);  // damped collisions did happen
       results.push_back(sim.state());
+      walls.push_back(sim.walls());
     }
     QVERIFY(results[0] == results[1]);
     QVERIFY(results[0] == results[2]);
+    QCOMPARE(loads[1], loads[0]);
+    QCOMPARE(loads[2], loads[0]);
+    QVERIFY(walls[1] == walls[0] && walls[2] == walls[0]);
+    QVERIFY(walls[0][1].point.x() < hi);  // the servo drove its wall in
   }
 
   void specialisedForceLoopsGiveTheSameResults_data() {
