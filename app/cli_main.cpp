@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,13 @@ int main(int argc, char** argv) {
     } catch (const soilfabric::InputError& e) {
       std::fprintf(stderr, "soilfabric-cli %s: error: %s\n", command.name, e.what());
       return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr,
+                   "soilfabric-cli %s: failed: out of memory (the specimen needs more than this "
+                   "machine or its limits allow; docs/benchmarks.md gives the bytes per "
+                   "particle); a file being written is not left under its final name\n",
+                   command.name);
+      return kExitFailure;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "soilfabric-cli %s: failed: %s\n", command.name, e.what());
       return kExitFailure;

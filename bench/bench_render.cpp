@@ -3,7 +3,11 @@
 // a moving camera, and live frames (new particle positions each time, as while a run is
 // watched), at a given size through OSMesa, with the process's peak memory.
 //
-// usage: bench_render FILE.h5 [WIDTH HEIGHT [RUNS]]
+// usage: bench_render FILE.h5 [WIDTH HEIGHT [RUNS [--levels]]]
+//
+// --levels: instead, a table of frame time against level of detail (which chains, which
+// particles, a slab), with what each level leaves out: the share of the particles and of
+// the total contact normal force that is not drawn.
 //
 // A file without contacts (a packed specimen) gets a stand-in contact network: every pair
 // closer than 1e-6 of their radii sum (the packing's tangent spheres), with normal forces
@@ -28,6 +32,7 @@
 #include "io/result_file.hpp"
 #include "io/result_frame.hpp"
 #include "offscreen/offscreen_renderer.hpp"
+#include "scene_content.hpp"
 #include "stand_in_contacts.hpp"
 
 using namespace soilfabric;
@@ -36,6 +41,82 @@ namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// One level of detail: the options changed from the defaults.
+struct Level {
+  const char* name;
+  void (*apply)(render::RenderOptions&, const Frame&);
+};
+
+const Level kLevels[] = {
+    {"every chain (fn > 0), LP faded",
+     [](render::RenderOptions& o, const Frame&) { o.chain_threshold.value = 0.0; }},
+    {"chains > 0.5 x mean, LP faded",
+     [](render::RenderOptions& o, const Frame&) { o.chain_threshold.value = 0.5; }},
+    {"chains > mean, LP faded (default)", [](render::RenderOptions&, const Frame&) {}},
+    {"chains > 2 x mean, LP faded",
+     [](render::RenderOptions& o, const Frame&) { o.chain_threshold.value = 2.0; }},
+    {"chains > mean, LP hidden",
+     [](render::RenderOptions& o, const Frame&) { o.loose = render::LooseDisplay::Hide; }},
+    {"chains > mean, spheres shrunk away (scale 1e-6)",
+     [](render::RenderOptions& o, const Frame&) { o.particle_scale = 1e-6; }},
+    {"chains > mean, front slab of 1/4 (the run's chains.png)",
+     [](render::RenderOptions& o, const Frame& f) {
+       o.camera.preset = render::CameraPreset::Front;
+       o.clip.mode = render::ClipSettings::Mode::Slab;
+       o.clip.axis = 1;
+       o.clip.position = render::frameBounds(f).centre()[1];
+       o.clip.width = cli::defaultSlabWidth(f, 1);
+     }},
+};
+
+// Frame time and what is left out, for every level.
+void levelsTable(const std::shared_ptr<const Frame>& frame, int width, int height, int runs) {
+  double total_fn = 0.0;
+  for (const ContactRow& c : frame->contacts) total_fn += c.b >= 0 ? std::max(c.fn, 0.0) : 0.0;
+  std::printf(
+      "| level | spheres drawn | chains drawn | particles not drawn | normal force not "
+      "drawn | steady frame (ms) | live frame (ms) |\n|---|---|---|---|---|---|---|\n");
+  for (const Level& level : kLevels) {
+    render::OffscreenRenderer renderer(width, height);  // a fresh picture per level
+    render::RenderOptions options = cli::defaultRenderOptions(*frame);
+    level.apply(options, *frame);
+    render::FabricScene scene;
+    scene.addTo(renderer.window());
+    scene.show(frame, options);
+    renderer.render();
+    vtkCamera* camera = scene.renderer()->GetActiveCamera();
+    const bench::Timing steady = bench::measure(
+        [&] {
+          camera->Azimuth(3.0);
+          renderer.render();
+        },
+        1, runs);
+    const bench::Timing live = bench::measure(
+        [&] {
+          scene.show(std::make_shared<Frame>(*frame), options);
+          renderer.render();
+        },
+        1, runs);
+    const auto shown = scene.shown();
+    double drawn_fn = 0.0;
+    for (const ContactRow& c : frame->contacts) {
+      if (c.b >= 0 && c.fn > shown.chain_threshold) drawn_fn += c.fn;
+    }
+    if (options.clip.mode != render::ClipSettings::Mode::None) drawn_fn = -1.0;  // not counted
+    const double hidden_particles =
+        options.particle_scale && *options.particle_scale < 1e-3
+            ? 1.0
+            : 1.0 - static_cast<double>(shown.particles) / frame->particles.size();
+    std::printf(
+        "| %s | %zu | %zu | %.0f %% | %s | %.0f | %.0f |\n", level.name, shown.particles,
+        shown.chains, 100.0 * hidden_particles,
+        drawn_fn < 0
+            ? "(slab)"
+            : (std::to_string(std::lround(100.0 * (1.0 - drawn_fn / total_fn))) + " %").c_str(),
+        1e3 * steady.median_s, 1e3 * live.median_s);
+  }
 }
 
 }  // namespace
@@ -58,6 +139,10 @@ int main(int argc, char** argv) {
                 loaded->contacts.size());
   }
   std::shared_ptr<const Frame> frame = loaded;
+  if (argc > 5 && std::string(argv[5]) == "--levels") {
+    levelsTable(frame, width, height, runs);
+    return 0;
+  }
   const render::RenderOptions options = cli::defaultRenderOptions(*frame);
   const double memory_loaded = bench::peakMemoryMiB();
 

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""Packing run time against accuracy (docs/benchmarks.md, "Packing: run time against
+accuracy"): the knobs that trade time in the packing stage (gsd.intervals, specimen.fill,
+specimen.densify) on one scene, each run measured for time, fidelity to the asked grading
+(D10, D30, D60 of the placed grains by mass against the curve's) and porosity (against the
+target, and core against shell).
+
+usage: bench/packing_tradeoffs.py SCENE.json WORK_DIR [BUILD_DIR]
+Prints a Markdown table. Standard library only.
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import time
+
+
+def percent_finer_diameter(diameters_masses, percent):
+    """Diameter below which `percent` of the mass lies (log-linear between grains)."""
+    total = sum(m for _, m in diameters_masses)
+    cumulative = 0.0
+    previous_d, previous_p = diameters_masses[0][0], 0.0
+    for d, m in diameters_masses:
+        cumulative += m
+        p = 100.0 * cumulative / total
+        if p >= percent:
+            if p == previous_p:
+                return d
+            t = (percent - previous_p) / (p - previous_p)
+            return previous_d * (d / previous_d) ** t
+        previous_d, previous_p = d, p
+    return diameters_masses[-1][0]
+
+
+def placed_grading(particles_csv):
+    grains = []
+    with open(particles_csv, newline="") as f:
+        for row in csv.DictReader(f):
+            r = float(row["radius"])
+            grains.append((2.0 * r, r ** 3))  # mass proportional to r^3 (one density)
+    grains.sort()
+    return {x: percent_finer_diameter(grains, x) for x in (10, 30, 60)}
+
+
+def run(cli, scene, work, name):
+    path = os.path.join(work, name + ".json")
+    with open(path, "w") as f:
+        json.dump(scene, f)
+    out = os.path.join(work, name)
+    os.makedirs(out, exist_ok=True)
+    asked = json.loads(subprocess.run([cli, "gsd", path, "--json"], check=True,
+                                      capture_output=True, text=True).stdout)
+    start = time.monotonic()
+    packed = subprocess.run([cli, "pack", path, "--out", os.path.join(out, "s.h5"), "--json",
+                             "--csv", out], check=True, capture_output=True, text=True)
+    seconds = time.monotonic() - start
+    report = json.loads(packed.stdout)
+    placed = placed_grading(os.path.join(out, "particles.csv"))
+    d_error = max(abs(placed[x] / asked["d%d" % x] - 1.0) for x in (10, 30, 60))
+    return seconds, report, d_error
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    scene_path, work = sys.argv[1], sys.argv[2]
+    build = sys.argv[3] if len(sys.argv) > 3 else "build/release"
+    cli = os.path.join(build, "app", "soilfabric-cli")
+    os.makedirs(work, exist_ok=True)
+    with open(scene_path) as f:
+        base = json.load(f)
+    print("| gsd.intervals | fill | densify | time (s) | grains placed | placed by mass | "
+          "worst D10/D30/D60 error | porosity (target %g) | core / shell / wall layer |"
+          % base.get("specimen", {}).get("porosity", 0.35))
+    print("|---|---|---|---|---|---|---|---|---|")
+    for intervals in (10, 20, 40):
+        for fill, densify in (("original", False), ("complete", False), ("complete", True)):
+            scene = json.loads(json.dumps(base))
+            scene.setdefault("gsd", {})["intervals"] = intervals
+            scene.setdefault("specimen", {})["fill"] = fill
+            scene["specimen"]["densify"] = densify
+            name = "i%d-%s-%s" % (intervals, fill, "d" if densify else "g")
+            seconds, r, d_error = run(cli, scene, work, name)
+            print("| %d | %s | %s | %.2f | %d of %d | %.1f %% | %.1f %% | %.3f | %.3f / %.3f / %.3f |"
+                  % (intervals, fill, "yes" if densify else "no", seconds, r["placed"],
+                     r["asked"], 100.0 * r["placed_fraction_mass"], 100.0 * d_error,
+                     r["porosity"], r["core_porosity"], r["shell_porosity"],
+                     r["wall_layer_porosity"]), flush=True)
+
+
+if __name__ == "__main__":
+    main()
