@@ -43,6 +43,18 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Frames of an unchanged scene from a camera turning 3 degrees each time.
+bench::Timing steadyFrames(render::FabricScene& scene, render::OffscreenRenderer& renderer,
+                           int runs) {
+  vtkCamera* camera = scene.renderer()->GetActiveCamera();
+  return bench::measure(
+      [&] {
+        camera->Azimuth(3.0);
+        renderer.render();
+      },
+      1, runs);
+}
+
 // One level of detail: the options changed from the defaults.
 struct Level {
   const char* name;
@@ -86,13 +98,7 @@ void levelsTable(const std::shared_ptr<const Frame>& frame, int width, int heigh
     scene.addTo(renderer.window());
     scene.show(frame, options);
     renderer.render();
-    vtkCamera* camera = scene.renderer()->GetActiveCamera();
-    const bench::Timing steady = bench::measure(
-        [&] {
-          camera->Azimuth(3.0);
-          renderer.render();
-        },
-        1, runs);
+    const bench::Timing steady = steadyFrames(scene, renderer, runs);
     const bench::Timing live = bench::measure(
         [&] {
           scene.show(std::make_shared<Frame>(*frame), options);
@@ -157,13 +163,7 @@ int main(int argc, char** argv) {
   const double first_s = secondsSince(start);
   const double memory_first = bench::peakMemoryMiB();
 
-  vtkCamera* camera = scene.renderer()->GetActiveCamera();
-  const bench::Timing steady = bench::measure(
-      [&] {
-        camera->Azimuth(3.0);
-        renderer.render();
-      },
-      1, runs);
+  const bench::Timing steady = steadyFrames(scene, renderer, runs);
   const double memory_steady = bench::peakMemoryMiB();
 
   // Live frames: every particle moved, so particle and chain arrays are rebuilt each time.
