@@ -8,6 +8,7 @@
 // compacted specimen's, where the per-contact arithmetic is what costs.
 // Prints one Markdown row: particles, threads, steps, contact law, loop, particle-steps per
 // second, contacts at the end, peak RSS (MiB), simulation arrays per particle (bytes).
+// --skin F sets the Verlet skin as a fraction of the smallest radius (default 0.2).
 // --lammps DIR also writes DIR/bench.data and DIR/in.bench: the same particles, walls,
 // contact law (pair and fix wall/gran hooke/history), time step, skin and piston, for
 // LAMMPS to run the same steps (bench/run_lammps_compare.sh runs both side by side).
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -122,13 +124,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::string lammps_dir;
-  for (int a = 1; a + 1 < argc; ++a) {
-    if (std::string(argv[a]) == "--lammps") {
-      lammps_dir = argv[a + 1];
-      for (int b = a; b + 2 < argc; ++b) argv[b] = argv[b + 2];
-      argc -= 2;
-      break;
+  std::optional<double> skin;
+  for (int a = 1; a + 1 < argc;) {
+    const std::string flag = argv[a];
+    if (flag != "--lammps" && flag != "--skin") {
+      ++a;
+      continue;
     }
+    if (flag == "--lammps") lammps_dir = argv[a + 1];
+    if (flag == "--skin") skin = std::atof(argv[a + 1]);
+    for (int b = a; b + 2 < argc; ++b) argv[b] = argv[b + 2];
+    argc -= 2;
   }
   const std::string contact = argc > 4 ? argv[4] : "scene";
   const bool generic = argc > 5 && std::string(argv[5]) == "generic";
@@ -148,6 +154,7 @@ int main(int argc, char** argv) {
     if (contact == "elastic") p->gn = p->gt = 0.0, p->restitution.reset();
   }
   settings.specialise = !generic;
+  if (skin) settings.skin_fraction = *skin;
   ParticleSet dense = packed;
   for (double& r : dense.radius) r *= 1.005;
   if (!lammps_dir.empty()) writeLammpsBench(lammps_dir, dense, box, settings, steps);
