@@ -3,11 +3,11 @@
 // a moving camera, and live frames (new particle positions each time, as while a run is
 // watched), at a given size through OSMesa, with the process's peak memory.
 //
-// usage: bench_render FILE.h5 [WIDTH HEIGHT [RUNS [--levels]]]
+// usage: bench_render FILE.h5 [WIDTH HEIGHT [RUNS [--levels [PNG]]]]
 //
 // --levels: instead, a table of frame time against level of detail (which chains, which
 // particles, a slab), with what each level leaves out: the share of the particles and of
-// the total contact normal force that is not drawn.
+// the total contact normal force that is not drawn; PNG gets the chart of the two.
 //
 // A file without contacts (a packed specimen) gets a stand-in contact network: every pair
 // closer than 1e-6 of their radii sum (the packing's tangent spheres), with normal forces
@@ -24,13 +24,16 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 #include "cli/snapshots.hpp"
 #include "fabric_scene.hpp"
 #include "harness.hpp"
+#include "image.hpp"
 #include "io/result_file.hpp"
 #include "io/result_frame.hpp"
+#include "offscreen/chart_image.hpp"
 #include "offscreen/offscreen_renderer.hpp"
 #include "scene_content.hpp"
 #include "stand_in_contacts.hpp"
@@ -84,7 +87,11 @@ const Level kLevels[] = {
 };
 
 // Frame time and what is left out, for every level.
-void levelsTable(const std::shared_ptr<const Frame>& frame, int width, int height, int runs) {
+void levelsTable(const std::shared_ptr<const Frame>& frame, int width, int height, int runs,
+                 const std::string& png) {
+  render::ChartSeries front;
+  front.name = "chain threshold 0, 0.5, 1, 2 x the mean force (every grain drawn)";
+  front.colour = render::seriesColour(0);
   double total_fn = 0.0;
   for (const ContactRow& c : frame->contacts) total_fn += c.b >= 0 ? std::max(c.fn, 0.0) : 0.0;
   std::printf(
@@ -122,7 +129,24 @@ void levelsTable(const std::shared_ptr<const Frame>& frame, int width, int heigh
             ? "(slab)"
             : (std::to_string(std::lround(100.0 * (1.0 - drawn_fn / total_fn))) + " %").c_str(),
         1e3 * steady.median_s, 1e3 * live.median_s);
+    if (drawn_fn >= 0 && hidden_particles == 0.0) {  // the chain-threshold levels
+      front.x.push_back(1e3 * steady.median_s);
+      front.y.push_back(100.0 * (1.0 - drawn_fn / total_fn));
+    }
   }
+  if (png.empty()) return;
+  render::Chart chart;
+  chart.title =
+      "Frame time against level of detail (" + std::to_string(frame->particles.size()) + " grains)";
+  chart.x_label = "steady frame time (ms)";
+  chart.y_label = "share of the normal force not drawn (%)";
+  std::vector<std::pair<double, double>> points;  // drawn in order of frame time
+  for (std::size_t k = 0; k < front.x.size(); ++k) points.emplace_back(front.x[k], front.y[k]);
+  std::sort(points.begin(), points.end());
+  for (std::size_t k = 0; k < points.size(); ++k) std::tie(front.x[k], front.y[k]) = points[k];
+  chart.series.push_back(front);
+  render::writePng(png, render::renderChart(chart, 900, 600));
+  std::printf("wrote %s\n", png.c_str());
 }
 
 }  // namespace
@@ -146,7 +170,7 @@ int main(int argc, char** argv) {
   }
   std::shared_ptr<const Frame> frame = loaded;
   if (argc > 5 && std::string(argv[5]) == "--levels") {
-    levelsTable(frame, width, height, runs);
+    levelsTable(frame, width, height, runs, argc > 6 ? argv[6] : "");
     return 0;
   }
   const render::RenderOptions options = cli::defaultRenderOptions(*frame);

@@ -6,7 +6,8 @@ specimen.densify) on one scene, each run measured for time, fidelity to the aske
 target, and core against shell).
 
 usage: bench/packing_tradeoffs.py SCENE.json WORK_DIR [BUILD_DIR]
-Prints a Markdown table. Standard library only.
+Prints a Markdown table; with python3-matplotlib also writes WORK_DIR/packing-tradeoffs.png
+(run time against the D-value error and the porosity error, per fill).
 """
 import csv
 import json
@@ -74,6 +75,7 @@ def main():
           "worst D10/D30/D60 error | porosity (target %g) | core / shell / wall layer |"
           % base.get("specimen", {}).get("porosity", 0.35))
     print("|---|---|---|---|---|---|---|---|---|")
+    rows = []
     for intervals in (10, 20, 40):
         for fill, densify in (("original", False), ("complete", False), ("complete", True)):
             scene = json.loads(json.dumps(base))
@@ -87,6 +89,41 @@ def main():
                      r["asked"], 100.0 * r["placed_fraction_mass"], 100.0 * d_error,
                      r["porosity"], r["core_porosity"], r["shell_porosity"],
                      r["wall_layer_porosity"]), flush=True)
+            rows.append((intervals, fill, densify, seconds, 100.0 * d_error,
+                         abs(r["porosity"] - r["target_porosity"])))
+    plot(rows, os.path.join(work, "packing-tradeoffs.png"))
+
+
+def plot(rows, path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("no figure: python3-matplotlib is not installed", file=sys.stderr)
+        return
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2))
+    for fill, densify, marker in (("original", False, "s"), ("complete", False, "o"),
+                                  ("complete", True, "^")):
+        mine = [r for r in rows if r[1] == fill and r[2] == densify]
+        label = fill + (" + densify" if densify else "")
+        for axis, column in ((left, 4), (right, 5)):
+            axis.plot([r[3] for r in mine], [r[column] for r in mine], marker=marker,
+                      label=label)
+            for r in mine:
+                axis.annotate("%d" % r[0], (r[3], r[column]), textcoords="offset points",
+                              xytext=(4, 4), fontsize=8)
+    left.set_ylabel("worst D10/D30/D60 error (%)")
+    right.set_ylabel("|porosity - target| (-)")
+    for axis in (left, right):
+        axis.set_xscale("log")
+        axis.set_xlabel("packing time (s), labels: gsd.intervals")
+        axis.grid(True, alpha=0.3)
+    left.legend()
+    fig.suptitle("Packing: run time against accuracy (default scene, 3911 grains)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print("wrote", path, file=sys.stderr)
 
 
 if __name__ == "__main__":
