@@ -150,7 +150,7 @@ int runSimulateCommand(const Args& args) {
                   formatShort(sim.kineticEnergy()) + " J");
   result.particles = sim.state();
   result.contacts = sim.contacts();
-  frames.addFinal(recordFrame(sim.time(), result.particles, result.contacts));
+  frames.addFinal(sim.time(), result.particles, result.contacts);
   result.frames = std::move(frames.frames);
   writeResultFile(out, result);
   if (trace) trace->commit();

@@ -55,9 +55,10 @@ void FrameRecorder::add(RecordedFrame frame) {
   outputs_per_frame *= 2;
 }
 
-void FrameRecorder::addFinal(RecordedFrame frame) {
-  if (outputs_per_frame == 0 || (!frames.empty() && frames.back().time == frame.time)) return;
-  frames.push_back(std::move(frame));
+void FrameRecorder::addFinal(double time, const ParticleSet& particles,
+                             const std::vector<ContactRow>& contacts) {
+  if (outputs_per_frame == 0 || (!frames.empty() && frames.back().time == time)) return;
+  frames.push_back(recordFrame(time, particles, contacts));
 }
 
 }  // namespace soilfabric

@@ -49,8 +49,9 @@ struct FrameRecorder {
   bool dueAt(std::int64_t sample) const;
   /// Adds the frame of a due sample, thinning the frames if they exceed the budget.
   void add(RecordedFrame frame);
-  /// Adds the final state unless it is already the last frame (or frames are off).
-  void addFinal(RecordedFrame frame);
+  /// Adds the final state unless it is already the last frame (or frames are off); the
+  /// frame is copied out of the state only when it is added.
+  void addFinal(double time, const ParticleSet& particles, const std::vector<ContactRow>& contacts);
 
   std::vector<RecordedFrame> frames;   ///< In time order.
   std::int64_t outputs_per_frame = 0;  ///< Current interval in samples; 0: no frames.

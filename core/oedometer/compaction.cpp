@@ -290,7 +290,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   result.steps = sim.stepCount();
   result.particles = sim.state();
   result.contacts = sim.contacts();
-  frames.addFinal(recordFrame(sim.time(), result.particles, result.contacts));
+  frames.addFinal(sim.time(), result.particles, result.contacts);
   result.frames = std::move(frames.frames);
   for (std::size_t w = 0; w < sim.walls().size(); ++w) {
     const dem::Wall& wall = sim.walls()[w];

@@ -42,7 +42,7 @@ class TestRecordedFrame : public QObject {
     QCOMPARE(FrameRecorder(1e-5, 3.2e-4).outputs_per_frame, std::int64_t{1});  // at least 1
     FrameRecorder off(0.0, 3.2e-4);
     QVERIFY(!off.dueAt(0));
-    off.addFinal(recordFrame(1.0, grains(2), {}));
+    off.addFinal(1.0, grains(2), {});
     QVERIFY(off.frames.empty());
   }
 
@@ -62,8 +62,8 @@ class TestRecordedFrame : public QObject {
     std::vector<double> times;
     for (const RecordedFrame& f : r.frames) times.push_back(f.time);
     QCOMPARE(times, (std::vector<double>{0, 8, 16}));
-    r.addFinal(recordFrame(20.5, ps, {}));
-    r.addFinal(recordFrame(20.5, ps, {}));  // already there: not added twice
+    r.addFinal(20.5, ps, {});
+    r.addFinal(20.5, ps, {});  // already there: not added twice
     QCOMPARE(r.frames.size(), std::size_t{4});
     QCOMPARE(r.frames.back().time, 20.5);
   }
