@@ -61,7 +61,7 @@ endif()
 
 # Installation and the Debian package (cpack -G DEB in the build directory).
 install(FILES
-  resources/scenes/default.json resources/scenes/small.json
+  resources/scenes/default.json resources/scenes/small.json resources/scenes/cylinder.json
   resources/scenes/ng-cu2.0.json resources/scenes/ng-cu2.5.json
   resources/scenes/wg-cu3.0.json resources/scenes/wg-cu3.5.json
   DESTINATION ${CMAKE_INSTALL_DATADIR}/soilfabric/scenes)

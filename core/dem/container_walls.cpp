@@ -1,16 +1,14 @@
 #include "dem/container_walls.hpp"
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 
 namespace soilfabric::dem {
 
 std::vector<Wall> containerWalls(const Container& container) {
-  if (container.shape() != Container::Shape::Box) {
-    throw InputError::field(
-        "specimen.container", container.describe(),
-        "the DEM walls need a box container (cylinder walls are not supported yet)");
-  }
   const Vec3 half = 0.5 * container.extent();
+  if (container.shape() == Container::Shape::Cylinder)
+    return cylinderWalls(half.x(), -half.z(), half.z());
   return boxWalls(-half, half);
 }
 
@@ -25,6 +23,15 @@ std::vector<Wall> boxWalls(const Vec3& lo, const Vec3& hi) {
     }
   }
   return walls;
+}
+
+std::vector<Wall> cylinderWalls(double radius, double bottom, double top) {
+  if (!(radius > 0.0)) {
+    throw InputError::field("cylinder radius", formatShort(radius), "must be > 0 m");
+  }
+  return {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), std::nullopt, radius},
+          Wall{Vec3(0.0, 0.0, bottom), Vec3::UnitZ(), Vec3::Zero(), std::nullopt},
+          Wall{Vec3(0.0, 0.0, top), -Vec3::UnitZ(), Vec3::Zero(), std::nullopt}};
 }
 
 }  // namespace soilfabric::dem

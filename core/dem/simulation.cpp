@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "dem/rolling_resistance.hpp"
+#include "dem/wall_contact.hpp"
 #include "packing/sphere_grid.hpp"
 
 namespace soilfabric::dem {
@@ -84,6 +85,26 @@ void checkServo(const WallServo& servo, std::size_t wall) {
   }
 }
 
+void checkWall(const Wall& wall, std::size_t w) {
+  const std::string where = "walls[" + std::to_string(w) + "]";
+  if (!wall.point.allFinite() || !wall.velocity.allFinite() ||
+      !(std::abs(wall.normal.norm() - 1.0) < 1e-6)) {
+    throw InputError::field(where, "point, normal, velocity",
+                            "need a finite point and velocity and a unit normal (axis)");
+  }
+  if (!(wall.radius >= 0.0) || !std::isfinite(wall.radius)) {
+    throw InputError::field(where + ".radius", formatShort(wall.radius),
+                            "must be 0 (a plane) or a cylinder radius > 0 m");
+  }
+  if (wall.servo) {
+    if (wall.cylinder()) {
+      throw InputError::field(where + ".servo", "a cylinder wall",
+                              "force control moves a plane along its normal: planes only");
+    }
+    checkServo(*wall.servo, w);
+  }
+}
+
 }  // namespace
 
 double stableTimeStep(const ParticleSet& particles, double k_max) {
@@ -107,9 +128,7 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
                               "radius and density must be > 0 and the position finite");
     }
   }
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    if (walls_[w].servo) checkServo(*walls_[w].servo, w);
-  }
+  for (std::size_t w = 0; w < walls_.size(); ++w) checkWall(walls_[w], w);
   orderByCell();
   setUpParticles();
   buildNeighbourList();
@@ -135,6 +154,7 @@ Simulation::Simulation(const SimulationCheckpoint& c, const SimulationSettings& 
                        std::to_string(n));
     }
   }
+  for (std::size_t w = 0; w < walls_.size(); ++w) checkWall(walls_[w], w);
   setUpParticles();
   force_ = c.force;
   torque_ = c.torque;
@@ -201,6 +221,7 @@ void Simulation::setUpParticles() {
   wall_force_.assign(walls_.size(), Vec3::Zero());
   wall_contacts_.assign(walls_.size(), 0);
   wall_damping_.assign(walls_.size(), 0.0);
+  wall_normal_sum_.assign(walls_.size(), 0.0);
   wall_shear_.assign(n * walls_.size(), Vec3::Zero());
   wall_rolling_.assign(n * walls_.size(), Vec3::Zero());
   wall_fn_.assign(n * walls_.size(), 0.0);
@@ -214,8 +235,10 @@ void Simulation::setWallVelocity(std::size_t w, const Vec3& v) {
 }
 
 void Simulation::setWallServo(std::size_t w, const WallServo& servo) {
-  checkServo(servo, w);
-  walls_.at(w).servo = servo;
+  Wall controlled = walls_.at(w);
+  controlled.servo = servo;
+  checkWall(controlled, w);
+  walls_[w].servo = servo;
   driveServoWalls();
 }
 
@@ -521,7 +544,8 @@ void Simulation::computeForcesFor() {
     for (std::size_t w = 0; w < walls; ++w) {
       const std::size_t slot = i * walls + w;
       const Wall& wall = walls_[w];
-      const double overlap = p_.radius[i] - (p_.position[i] - wall.point).dot(wall.normal);
+      const WallTouch touch = touchWall(wall, p_.position[i], p_.radius[i]);
+      const double overlap = touch.overlap;
       if (overlap <= 0.0) {
         // Most particles touch no wall: their slots are zero already (cleared when they
         // last let go; springs may come from a checkpoint), so only an opening contact is.
@@ -535,14 +559,15 @@ void Simulation::computeForcesFor() {
         }
         continue;
       }
-      const Vec3 arm = -p_.radius[i] * wall.normal;
+      const Vec3& normal = touch.normal;
+      const Vec3 arm = -p_.radius[i] * normal;
       const Vec3 v_rel = p_.velocity[i] + p_.angular_velocity[i].cross(arm) - wall.velocity;
       const ContactForce c = linearContact<Friction, Damping>(
-          wall.normal, overlap, v_rel, mass_[i], wall_gn_[i], wp, dt, wall_shear_[slot]);
+          normal, overlap, v_rel, mass_[i], wall_gn_[i], wp, dt, wall_shear_[slot]);
       f += c.force;
-      t += arm.cross(c.force - c.fn * wall.normal);
+      t += arm.cross(c.force - c.fn * normal);
       if (Rolling && wp.beta > 0.0) {
-        t += rollingMoment(wall.normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
+        t += rollingMoment(normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
                            wp.eta * wp.mu, dt, wall_rolling_[slot]);
       }
       wall_fn_[slot] = c.fn;
@@ -557,11 +582,13 @@ void Simulation::computeForcesFor() {
   std::fill(wall_force_.begin(), wall_force_.end(), Vec3::Zero());
   std::fill(wall_contacts_.begin(), wall_contacts_.end(), 0);
   std::fill(wall_damping_.begin(), wall_damping_.end(), 0.0);
+  std::fill(wall_normal_sum_.begin(), wall_normal_sum_.end(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t w = 0; w < walls; ++w) {
       const std::size_t slot = i * walls + w;
       if (!(wall_overlap_[slot] > 0.0)) continue;
       wall_force_[w] -= wall_particle_force_[slot];
+      wall_normal_sum_[w] += wall_fn_[slot];
       ++wall_contacts_[w];
       wall_damping_[w] += wall_gn_[i] * mass_[i];
     }
@@ -684,7 +711,7 @@ std::vector<ContactRow> Simulation::contacts() const {
     for (std::size_t w = 0; w < walls; ++w) {
       const std::size_t slot = i * walls + w;
       if (wall_overlap_[slot] > 0.0) {
-        const Vec3& normal = walls_[w].normal;
+        const Vec3 normal = touchWall(walls_[w], p_.position[i], p_.radius[i]).normal;
         const double ft = (wall_particle_force_[slot] - wall_fn_[slot] * normal).norm();
         out.push_back({id_of_[i], -1 - static_cast<std::int32_t>(w), wall_fn_[slot], ft,
                        wall_overlap_[slot]});

@@ -1,12 +1,11 @@
 #pragma once
 /// \file
-/// Discrete element simulation of spheres and plane walls with the linear contact law
+/// Discrete element simulation of spheres, plane walls and cylinder walls with the linear contact law
 /// (normal spring-dashpot, incremental tangential spring with Coulomb cap), velocity
 /// Verlet integration and a Verlet neighbour list. Forces are summed per particle in a
 /// fixed order, so results are identical for any number of OpenMP threads.
 /// Rolling resistance as in rolling_resistance.hpp. A guard stops the run when the state
 /// stops being finite or the energy grows beyond the work put in (gravity, moving walls).
-/// Not yet here (issue 4): compile-time specialised kernels.
 
 #include <cstdint>
 #include <optional>
@@ -36,12 +35,16 @@ struct WallServo {
   bool operator==(const WallServo&) const = default;
 };
 
-/// A plane wall; particles live on the side its unit normal points to.
+/// A rigid wall: a plane (radius 0), particles on the side its unit normal points to, or
+/// the inside of a cylinder (radius > 0) whose axis passes through `point` along `normal`,
+/// particles within `radius` of the axis (the curved side of a cylindrical cell).
 struct Wall {
-  Vec3 point = Vec3::Zero();       ///< A point of the plane (m); moves with `velocity`.
-  Vec3 normal = Vec3::UnitZ();     ///< Unit normal towards the particles (-).
+  Vec3 point = Vec3::Zero();       ///< A point of the plane, or of the cylinder's axis (m).
+  Vec3 normal = Vec3::UnitZ();     ///< Plane: unit normal towards the particles; cylinder: unit axis (-).
   Vec3 velocity = Vec3::Zero();    ///< Wall velocity (m/s); set by the servo when there is one.
-  std::optional<WallServo> servo;  ///< Force control; none: the wall keeps `velocity`.
+  std::optional<WallServo> servo;  ///< Force control (planes only); none: the wall keeps `velocity`.
+  double radius = 0.0;             ///< 0: a plane; > 0: the cylinder's inner radius (m).
+  bool cylinder() const { return radius > 0.0; }
   bool operator==(const Wall&) const = default;
 };
 
@@ -125,8 +128,11 @@ class Simulation {
   const std::vector<Wall>& walls() const { return walls_; }
   /// Sum of the forces of every particle on wall w (N), from the last step.
   Vec3 wallForce(std::size_t w) const { return wall_force_[w]; }
-  /// Normal load of the particles on wall w (N), > 0 when they press on it.
-  double wallLoad(std::size_t w) const { return 0.0 - wall_force_[w].dot(walls_[w].normal); }
+  /// Normal load of the particles on wall w (N), > 0 when they press on it; for a cylinder
+  /// the sum of its contacts' normal forces (their vector sum is about zero).
+  double wallLoad(std::size_t w) const {
+    return walls_[w].cylinder() ? wall_normal_sum_[w] : 0.0 - wall_force_[w].dot(walls_[w].normal);
+  }
   /// Number of particles touching wall w now.
   int wallContactCount(std::size_t w) const { return wall_contacts_[w]; }
   /// Sets wall w's velocity (m/s) from the next step on; removes its servo.
@@ -168,6 +174,7 @@ class Simulation {
   std::vector<Vec3> wall_force_;
   std::vector<int> wall_contacts_;    // particles touching each wall
   std::vector<double> wall_damping_;  // summed dashpot coefficients of its contacts (N s/m)
+  std::vector<double> wall_normal_sum_;  // summed normal forces of its contacts (N)
 
   // Verlet list, its tangential histories and per-pair results.
   std::vector<Pair> pairs_;

@@ -15,6 +15,7 @@ Frame simulationFrame(const Simulation& sim, std::string stage) {
     s.normal = walls[w].normal;
     s.velocity = walls[w].velocity;
     s.load = sim.wallLoad(w);
+    s.radius = walls[w].radius;
     frame.walls.push_back(s);
   }
   return frame;

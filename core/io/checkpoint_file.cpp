@@ -66,7 +66,9 @@ void writeCheckpointFile(const std::string& path, const CheckpointFile& checkpoi
     writeVec3s(sim.get(), "torque", s.torque, "N m");
     std::vector<Vec3> point, normal, velocity;
     std::vector<double> servo;  // has servo, target force (N), gain (-), max speed (m/s)
+    std::vector<double> radius;
     for (const dem::Wall& w : s.walls) {
+      radius.push_back(w.radius);
       point.push_back(w.point);
       normal.push_back(w.normal);
       velocity.push_back(w.velocity);
@@ -79,6 +81,8 @@ void writeCheckpointFile(const std::string& path, const CheckpointFile& checkpoi
     writeVec3s(sim.get(), "wall_velocity", velocity, "m/s");
     hdf5::writeDoubles(sim.get(), "wall_servo", servo.data(), s.walls.size(), 4,
                        "has servo, target force N, gain -, max speed m/s");
+    hdf5::writeDoubles(sim.get(), "wall_radius", radius.data(), s.walls.size(), 1,
+                       "m (0: a plane)");
     writeVec3s(sim.get(), "wall_force", s.wall_force, "N");
     hdf5::writeInt32s(sim.get(), "pair_i", s.pair_i.data(), s.pair_i.size(), "internal index");
     hdf5::writeInt32s(sim.get(), "pair_j", s.pair_j.data(), s.pair_j.size(), "internal index");
@@ -130,8 +134,11 @@ CheckpointFile readCheckpointFile(const std::string& path) {
   const std::vector<Vec3> normal = readVec3s(sim.get(), "wall_normal", walls, where);
   const std::vector<Vec3> velocity = readVec3s(sim.get(), "wall_velocity", walls, where);
   const std::vector<double> servo = hdf5::readDoubles(sim.get(), "wall_servo", walls, 4, where);
+  const std::vector<double> radius = hdf5::exists(sim.get(), "wall_radius")
+                                         ? hdf5::readDoubles(sim.get(), "wall_radius", walls, 1, where)
+                                         : std::vector<double>(walls, 0.0);
   for (std::size_t w = 0; w < walls; ++w) {
-    dem::Wall wall{point[w], normal[w], velocity[w], std::nullopt};
+    dem::Wall wall{point[w], normal[w], velocity[w], std::nullopt, radius[w]};
     if (servo[4 * w] != 0.0)
       wall.servo = dem::WallServo{servo[4 * w + 1], servo[4 * w + 2], servo[4 * w + 3]};
     s.walls.push_back(wall);

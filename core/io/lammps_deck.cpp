@@ -328,6 +328,11 @@ LammpsExport exportLammps(const ResultFile& specimen, const Scene& scene, const 
   if (o.mode == PistonMode::Velocity && !o.velocity) {
     throw InputError::field("oedometer.velocity", "null", "is required in velocity mode");
   }
+  if (scene.specimen.container.shape() != Container::Shape::Box) {
+    throw InputError::field("specimen.container", scene.specimen.container.describe(),
+                            "must be a box to export: the deck's cell is six wall/gran planes "
+                            "(cylinder cells run in SoilFabric itself)");
+  }
   DeckInputs in{p, scene, oedometer::cellBounds(p, scene.specimen.container)};
   const dem::TimeStepChoice step = dem::chooseTimeStep(p, scene.time, dem::stiffest(scene.contact));
   const dem::RunLength length = dem::runLength(scene.time, step.dt);

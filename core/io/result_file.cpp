@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "common/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
@@ -211,13 +212,14 @@ std::vector<ContactRow> readContacts(hid_t file, const std::string& context,
 void writeWalls(hid_t file, const std::vector<WallState>& walls) {
   hdf5::Handle group = hdf5::createGroup(file, "walls");
   std::vector<Vec3> point, normal, velocity;
-  std::vector<double> load, area;
+  std::vector<double> load, area, radius;
   for (const WallState& w : walls) {
     point.push_back(w.point);
     normal.push_back(w.normal);
     velocity.push_back(w.velocity);
     load.push_back(w.load);
     area.push_back(w.area);
+    radius.push_back(w.radius);
   }
   const std::size_t n = walls.size();
   hdf5::writeDoubles(group.get(), "point", flatten(point).data(), n, 3, "m");
@@ -225,6 +227,7 @@ void writeWalls(hid_t file, const std::vector<WallState>& walls) {
   hdf5::writeDoubles(group.get(), "velocity", flatten(velocity).data(), n, 3, "m/s");
   hdf5::writeDoubles(group.get(), "load", load.data(), n, 1, "N");
   hdf5::writeDoubles(group.get(), "area", area.data(), n, 1, "m^2");
+  hdf5::writeDoubles(group.get(), "radius", radius.data(), n, 1, "m (0: a plane)");
 }
 
 std::vector<WallState> readWalls(hid_t file, const std::string& context) {
@@ -238,13 +241,21 @@ std::vector<WallState> readWalls(hid_t file, const std::string& context) {
       unflatten(hdf5::readDoubles(group.get(), "velocity", n, 3, where));
   const std::vector<double> load = hdf5::readDoubles(group.get(), "load", n, 1, where);
   const std::vector<double> area = hdf5::readDoubles(group.get(), "area", n, 1, where);
+  // Files written before cylinder walls existed have planes only.
+  const std::vector<double> radius = hdf5::exists(group.get(), "radius")
+                                         ? hdf5::readDoubles(group.get(), "radius", n, 1, where)
+                                         : std::vector<double>(n, 0.0);
   std::vector<WallState> walls(n);
   for (std::size_t w = 0; w < n; ++w) {
     if (!point[w].allFinite() || !(std::abs(normal[w].norm() - 1.0) < 1e-6)) {
       throw InputError(where + ": wall " + std::to_string(w) +
                        " has a non-finite point or a normal that is not a unit vector");
     }
-    walls[w] = {point[w], normal[w], velocity[w], load[w], area[w]};
+    if (!(radius[w] >= 0.0) || !std::isfinite(radius[w])) {
+      throw InputError(where + ": wall " + std::to_string(w) + " has radius " +
+                       formatShort(radius[w]) + " m; allowed: 0 (a plane) or a cylinder radius > 0");
+    }
+    walls[w] = {point[w], normal[w], velocity[w], load[w], area[w], radius[w]};
   }
   return walls;
 }

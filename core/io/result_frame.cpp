@@ -1,26 +1,22 @@
 #include "io/result_frame.hpp"
 
+#include "dem/container_walls.hpp"
 #include "scene/scene_reader.hpp"
 
 namespace soilfabric {
 
 namespace {
 
-// The six faces of a box container centred on the origin, normals inward, in the
-// oedometer's wall order (-x, +x, -y, +y, base, top).
+// The walls of a container centred on the origin, normals inward, in the oedometer's
+// wall order (dem::containerWalls).
 std::vector<WallState> containerFaces(const Container& container) {
   std::vector<WallState> faces;
-  if (container.shape() != Container::Shape::Box) return faces;
-  const Vec3 half = 0.5 * container.extent();
-  for (int axis = 0; axis < 3; ++axis) {
-    for (double side : {-1.0, 1.0}) {
-      WallState face;
-      face.point = Vec3::Zero();
-      face.point[axis] = side * half[axis];
-      face.normal = Vec3::Zero();
-      face.normal[axis] = -side;
-      faces.push_back(face);
-    }
+  for (const dem::Wall& w : dem::containerWalls(container)) {
+    WallState face;
+    face.point = w.point;
+    face.normal = w.normal;
+    face.radius = w.radius;
+    faces.push_back(face);
   }
   return faces;
 }

@@ -29,42 +29,54 @@ constexpr auto kProgressInterval = std::chrono::milliseconds(50);
 // The cell's geometry and the measures taken from it.
 class Cell {
  public:
-  Cell(const ParticleSet& specimen, const Container& container) {
-    const CellBounds bounds = cellBounds(specimen, container);
-    lo_ = bounds.lo;
-    hi_ = bounds.hi;
+  Cell(const ParticleSet& specimen, const Container& container)
+      : bounds_(cellBounds(specimen, container)) {
     for (std::size_t i = 0; i < specimen.size(); ++i) {
       solid_volume_ += 4.0 / 3.0 * std::numbers::pi * std::pow(specimen.radius[i], 3);
     }
-    height0_ = hi_.z() - lo_.z();
+    height0_ = bounds_.hi.z() - bounds_.lo.z();
+    wall_count_ = walls().size();
   }
 
-  std::vector<dem::Wall> walls() const { return dem::boxWalls(lo_, hi_); }
-  double pistonArea() const { return (hi_.x() - lo_.x()) * (hi_.y() - lo_.y()); }
+  std::vector<dem::Wall> walls() const {
+    return cylinder() ? dem::cylinderWalls(bounds_.radius, bounds_.lo.z(), bounds_.hi.z())
+                      : dem::boxWalls(bounds_.lo, bounds_.hi);
+  }
+  std::size_t base() const { return dem::baseWallIndex(wall_count_); }
+  std::size_t piston() const { return dem::topWallIndex(wall_count_); }
+  double pistonArea() const {
+    if (cylinder()) return std::numbers::pi * bounds_.radius * bounds_.radius;
+    return (bounds_.hi.x() - bounds_.lo.x()) * (bounds_.hi.y() - bounds_.lo.y());
+  }
   double height(const dem::Simulation& sim) const {
-    return sim.walls()[kPistonWall].point.z() - sim.walls()[kBaseWall].point.z();
+    return sim.walls()[piston()].point.z() - sim.walls()[base()].point.z();
   }
   double initialHeight() const { return height0_; }
   // Loaded area of wall w now (m^2): side walls shrink with the specimen.
   double area(const dem::Simulation& sim, std::size_t w) const {
-    if (w == kBaseWall || w == kPistonWall) return pistonArea();
-    const double width = w < 2 ? hi_.y() - lo_.y() : hi_.x() - lo_.x();
+    if (w == base() || w == piston()) return pistonArea();
+    if (cylinder()) return 2.0 * std::numbers::pi * bounds_.radius * height(sim);
+    const double width = w < 2 ? bounds_.hi.y() - bounds_.lo.y() : bounds_.hi.x() - bounds_.lo.x();
     return width * height(sim);
   }
   double stress(const dem::Simulation& sim, std::size_t w) const {
     return sim.wallLoad(w) / area(sim, w);
   }
+  // Mean over the lateral walls (each side of a box, or the cylinder's one).
   double lateralStress(const dem::Simulation& sim) const {
+    const std::size_t lateral = base();
     double sum = 0.0;
-    for (std::size_t w = 0; w < 4; ++w) sum += stress(sim, w);
-    return 0.25 * sum;
+    for (std::size_t w = 0; w < lateral; ++w) sum += stress(sim, w);
+    return sum / static_cast<double>(lateral);
   }
   double porosity(const dem::Simulation& sim) const {
     return 1.0 - solid_volume_ / (pistonArea() * height(sim));
   }
 
  private:
-  Vec3 lo_, hi_;
+  bool cylinder() const { return bounds_.radius > 0.0; }
+  CellBounds bounds_;
+  std::size_t wall_count_ = 0;
   double height0_ = 0.0;
   double solid_volume_ = 0.0;
 };
@@ -74,7 +86,7 @@ void appendSample(TimeSeries& s, const dem::Simulation& sim, const Cell& cell, i
   s.time.push_back(sim.time());
   s.kinetic_energy.push_back(sim.kineticEnergy());
   s.elastic_energy.push_back(sim.elasticEnergy());
-  const double piston = cell.stress(sim, kPistonWall), base = cell.stress(sim, kBaseWall);
+  const double piston = cell.stress(sim, cell.piston()), base = cell.stress(sim, cell.base());
   const double lateral = cell.lateralStress(sim);
   const double vertical = 0.5 * (piston + base);
   s.piston_stress.push_back(piston);
@@ -115,20 +127,23 @@ void checkBelongs(const CompactionCheckpoint& from, const ParticleSet& specimen)
 }  // namespace
 
 CellBounds cellBounds(const ParticleSet& specimen, const Container& container) {
-  if (container.shape() != Container::Shape::Box) {
-    throw InputError::field("specimen.container", container.describe(),
-                            "must be a box for the oedometer: the DEM engine has plane walls "
-                            "only (cylinder cells are not supported yet)");
-  }
-  CellBounds b{-0.5 * container.extent(), 0.5 * container.extent()};
+  const bool cylinder = container.shape() == Container::Shape::Cylinder;
+  CellBounds b{-0.5 * container.extent(), 0.5 * container.extent(),
+               cylinder ? 0.5 * container.extent().x() : 0.0};
   double top = -std::numeric_limits<double>::max();
   for (std::size_t i = 0; i < specimen.size(); ++i) {
-    const Vec3 r = Vec3::Constant(specimen.radius[i]);
-    b.lo = b.lo.cwiseMin(specimen.position[i] - r);
-    b.hi = b.hi.cwiseMax(specimen.position[i] + r);
-    top = std::max(top, specimen.position[i].z() + specimen.radius[i]);
+    const Vec3& x = specimen.position[i];
+    const double r = specimen.radius[i];
+    b.lo = b.lo.cwiseMin(x - Vec3::Constant(r));
+    b.hi = b.hi.cwiseMax(x + Vec3::Constant(r));
+    if (cylinder) b.radius = std::max(b.radius, std::hypot(x.x(), x.y()) + r);
+    top = std::max(top, x.z() + r);
   }
   b.hi.z() = top;
+  if (cylinder) {
+    b.lo.x() = b.lo.y() = -b.radius;
+    b.hi.x() = b.hi.y() = b.radius;
+  }
   return b;
 }
 
@@ -161,7 +176,14 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
       dem::chooseTimeStep(specimen, scene.time, dem::stiffest(scene.contact));
   const dem::RunLength length = dem::runLength(scene.time, step.dt);
   const dem::SimulationSettings settings = dem::simulationSettings(scene, step.dt);
-  if (from != nullptr) checkBelongs(*from, specimen);
+  if (from != nullptr) {
+    checkBelongs(*from, specimen);
+    if (from->simulation.walls.size() != cell.walls().size()) {
+      throw InputError::field("checkpoint", std::to_string(from->simulation.walls.size()) + " walls",
+                              "must be of the scene's cell (" +
+                                  std::to_string(cell.walls().size()) + " walls)");
+    }
+  }
   const std::unique_ptr<dem::Simulation> simulation =
       from != nullptr ? std::make_unique<dem::Simulation>(from->simulation, settings)
                       : std::make_unique<dem::Simulation>(specimen, cell.walls(), settings);
@@ -172,12 +194,12 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   bool holding = from != nullptr && from->holding;  // velocity mode: target reached, piston stopped
   const auto startStage = [&] {
     holding = false;
-    const Vec3 inward = sim.walls()[kPistonWall].normal;
+    const Vec3 inward = sim.walls()[cell.piston()].normal;
     if (o.mode == PistonMode::Stress) {
-      sim.setWallServo(kPistonWall, {levels[static_cast<std::size_t>(stage)] * cell.pistonArea(),
+      sim.setWallServo(cell.piston(), {levels[static_cast<std::size_t>(stage)] * cell.pistonArea(),
                                      o.servo_gain, o.max_velocity});
     } else {
-      sim.setWallVelocity(kPistonWall, *o.velocity * inward);
+      sim.setWallVelocity(cell.piston(), *o.velocity * inward);
     }
   };
   CompactionResult result;
@@ -226,13 +248,13 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     if (!at_check) continue;
     next_check = sim.stepCount() + kCheckEvery;
     const double target = levels[static_cast<std::size_t>(stage)];
-    const double piston = cell.stress(sim, kPistonWall);
+    const double piston = cell.stress(sim, cell.piston());
     const double kinetic = sim.kineticEnergy();
     const bool calm = kinetic < scene.stop.kinetic_energy;
     const bool balanced =
         !scene.stop.unbalanced_force || sim.unbalancedForceRatio() < *scene.stop.unbalanced_force;
     if (o.mode == PistonMode::Velocity && !holding && piston >= target) {
-      sim.setWallVelocity(kPistonWall, Vec3::Zero());
+      sim.setWallVelocity(cell.piston(), Vec3::Zero());
       holding = true;
     }
     const bool stress_held =
@@ -278,7 +300,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     result.end = CompactionEnd::TimeLimit;
     result.end_reason = "time limit t = " + formatShort(sim.time()) +
                         " s reached before settling: piston stress " +
-                        formatShort(cell.stress(sim, kPistonWall)) + " Pa (target " +
+                        formatShort(cell.stress(sim, cell.piston())) + " Pa (target " +
                         formatShort(levels[static_cast<std::size_t>(stage)]) + " Pa, stage " +
                         std::to_string(stage + 1) + " of " + std::to_string(levels.size()) +
                         "), kinetic energy " + formatShort(sim.kineticEnergy()) + " J (limit " +
@@ -295,7 +317,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   for (std::size_t w = 0; w < sim.walls().size(); ++w) {
     const dem::Wall& wall = sim.walls()[w];
     result.walls.push_back(
-        {wall.point, wall.normal, wall.velocity, sim.wallLoad(w), cell.area(sim, w)});
+        {wall.point, wall.normal, wall.velocity, sim.wallLoad(w), cell.area(sim, w), wall.radius});
   }
   return result;
 }

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// Oedometric compaction (method.md, section 3): a packed specimen in a rigid box cell
-/// (fixed base and side walls), loaded by the top wall as a piston, stress-servoed or at a
+/// Oedometric compaction (method.md, section 3): a packed specimen in a rigid cell, a box
+/// or an upright cylinder (fixed base and side walls), loaded by the top wall as a piston, stress-servoed or at a
 /// set speed, through one or more stress stages, with zero gravity by default. A stage
 /// ends when, at five settling checks in a row (one every 200 steps), its stress is held
 /// within the tolerance, the kinetic energy is below stop.kinetic_energy and the unbalanced
@@ -23,21 +23,24 @@
 
 namespace soilfabric::oedometer {
 
-/// Wall order of the cell, as in dem::containerWalls: -x, +x, -y, +y, base, piston.
-inline constexpr std::size_t kBaseWall = 4;
-inline constexpr std::size_t kPistonWall = 5;
+/// Wall order of the cell, as in dem::containerWalls: the lateral walls (box: -x, +x, -y,
+/// +y; cylinder: its curved side), then the base, then the piston.
+inline constexpr std::size_t kBaseWall = 4;    ///< Base of a box cell.
+inline constexpr std::size_t kPistonWall = 5;  ///< Piston of a box cell.
 
 /// Settling is checked every this many steps (at most); a stage ends when its conditions
 /// hold at kSettledChecks checks in a row. Exported decks (io/lammps_deck.hpp) use the same.
 inline constexpr std::int64_t kSettlingCheckEvery = 200;
 inline constexpr int kSettledChecks = 5;
 
-/// The rigid box cell of a specimen (m): the container's walls, moved out where a grain
-/// pokes through (the packing allows a small tolerance), the piston (hi.z) on the highest
-/// grain. Throws InputError for a container that is not a box.
+/// The rigid cell of a specimen (m): the container's walls, moved out where a grain pokes
+/// through (the packing allows a small tolerance), the piston (hi.z) on the highest grain.
+/// A box cell spans lo to hi; a cylinder cell (radius > 0) is upright about the z axis,
+/// from lo.z to hi.z, with lo, hi = -+radius in x and y.
 struct CellBounds {
   Vec3 lo = Vec3::Zero();
   Vec3 hi = Vec3::Zero();
+  double radius = 0.0;  ///< 0: a box; > 0: the cylinder's inner radius (m).
 };
 CellBounds cellBounds(const ParticleSet& specimen, const Container& container);
 

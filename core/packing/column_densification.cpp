@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "dem/container_walls.hpp"
 #include "dem/simulation.hpp"
@@ -10,8 +11,6 @@
 namespace soilfabric {
 
 namespace {
-
-constexpr std::size_t kBase = 4, kTop = 5;  // wall order of dem::boxWalls
 
 // The relaxation is geometric: only the final positions matter, so its law is chosen for
 // speed and is scale-free, set by a reference grain of mean radius and mean mass.
@@ -84,25 +83,34 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   const auto [bottom, top] = zExtent(ps);
   out.height_before = out.height_after = top - bottom;
   const double target = container.extent().z();
-  if (container.shape() != Container::Shape::Box || out.height_before <= target) return out;
+  if (out.height_before <= target) return out;
   out.applied = true;
 
+  // The side walls: the container's, moved out where a grain pokes through.
+  const bool cylinder = container.shape() == Container::Shape::Cylinder;
   Vec3 lo = -0.5 * container.extent(), hi = 0.5 * container.extent();
+  double radius = 0.5 * container.extent().x();
   for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Vec3& x = ps.position[i];
     const Vec3 r = Vec3::Constant(ps.radius[i]);
-    lo = lo.cwiseMin(ps.position[i] - r);
-    hi = hi.cwiseMax(ps.position[i] + r);
+    lo = lo.cwiseMin(x - r);
+    hi = hi.cwiseMax(x + r);
+    radius = std::max(radius, std::hypot(x.x(), x.y()) + ps.radius[i]);
   }
   lo.z() = bottom;
   hi.z() = top;
-  const double area = (hi.x() - lo.x()) * (hi.y() - lo.y());
+  const double area =
+      cylinder ? std::numbers::pi * radius * radius : (hi.x() - lo.x()) * (hi.y() - lo.y());
   const double goal = bottom + target;  // where the top wall is to end
 
   const Relaxation law = relaxationFor(ps);
   ParticleSet start = ps;
   std::fill(start.velocity.begin(), start.velocity.end(), Vec3::Zero());
   std::fill(start.angular_velocity.begin(), start.angular_velocity.end(), Vec3::Zero());
-  dem::Simulation sim(start, dem::boxWalls(lo, hi), settingsFor(law));
+  std::vector<dem::Wall> walls =
+      cylinder ? dem::cylinderWalls(radius, bottom, top) : dem::boxWalls(lo, hi);
+  const std::size_t kTop = dem::topWallIndex(walls.size());
+  dem::Simulation sim(start, std::move(walls), settingsFor(law));
 
   // Push: a servo at push_stress whose speed limit shrinks near the goal so the wall lands
   // on it.
@@ -166,10 +174,18 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   const double shift = -0.5 * (bottom + wall_top);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     Vec3& p = ps.position[i];
-    p.z() += shift;
-    const Vec3 r = Vec3::Constant(ps.radius[i]);
-    const Vec3 low(lo.x(), lo.y(), bottom + shift), high(hi.x(), hi.y(), wall_top + shift);
-    p = p.cwiseMax(low + r).cwiseMin(high - r);
+    const double r = ps.radius[i];
+    p.z() = std::clamp(p.z() + shift, bottom + shift + r, wall_top + shift - r);
+    if (cylinder) {
+      const double rho = std::hypot(p.x(), p.y());
+      if (rho + r > radius) {
+        p.x() *= (radius - r) / rho;
+        p.y() *= (radius - r) / rho;
+      }
+    } else {
+      p.x() = std::clamp(p.x(), lo.x() + r, hi.x() - r);
+      p.y() = std::clamp(p.y(), lo.y() + r, hi.y() - r);
+    }
   }
   out.height_after = wall_top - bottom;
   return out;

@@ -21,7 +21,7 @@ namespace soilfabric {
 
 /// How a column was densified.
 struct ColumnDensification {
-  bool applied = false;        ///< false: the column already fitted, or the container is not a box.
+  bool applied = false;        ///< false: the column already fitted.
   double height_before = 0.0;  ///< Specimen height before, grain bottoms to tops (m).
   double height_after = 0.0;   ///< Specimen height after (m).
   bool jammed = false;         ///< The grains jammed above the container height.
@@ -37,10 +37,10 @@ struct DensificationControl {
   const std::atomic<bool>* cancel = nullptr;  ///< Checked every few hundred steps.
 };
 
-/// Pushes the specimen `ps` (centred on the origin, inside the side walls of the box
-/// `container`, possibly taller) down to the container height and centres it on z = 0.
+/// Pushes the specimen `ps` (centred on the origin, inside the side walls of `container`,
+/// possibly taller) down to the container height and centres it on z = 0.
 /// Positions change; velocities are left at zero. Does nothing for a specimen that
-/// already fits or for a cylinder container (its curved wall is not a DEM wall yet).
+/// already fits. Works for box and cylinder containers alike.
 ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
                                   const DensificationControl& control = {});
 

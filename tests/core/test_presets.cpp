@@ -42,6 +42,15 @@ class TestPresets : public QObject {
     const GsdReport r = makeGsdReport(scene.gsd, scene.specimen);
     QVERIFY(r.list.total_count > 0);
   }
+
+  void cylinderSceneIsTheDefaultInACylinder() {
+    const std::string dir = std::string(SOILFABRIC_SOURCE_DIR) + "/resources/scenes/";
+    const Scene cylinder = loadScene(dir + "cylinder.json"), box = loadScene(dir + "default.json");
+    QCOMPARE(cylinder.specimen.container.shape(), Container::Shape::Cylinder);
+    QVERIFY(cylinder.gsd == box.gsd);
+    QVERIFY(cylinder.contact == box.contact);
+    QCOMPARE(cylinder.specimen.porosity, box.specimen.porosity);
+  }
 };
 
 QTEST_APPLESS_MAIN(TestPresets)

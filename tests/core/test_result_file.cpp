@@ -44,6 +44,15 @@ ResultFile sampleResult(std::size_t n) {
     r.time_series.kinetic_energy.push_back(1e-6 / (k + 1));
     r.time_series.elastic_energy.push_back(1e-7 * k);
   }
+  // A cylinder cell's side, then five planes (the contacts name six walls).
+  for (int w = 0; w < 6; ++w) {
+    WallState wall;
+    wall.point = Vec3(0, 0, 1e-3 * w);
+    wall.load = 0.5 * w;
+    wall.area = 1e-4;
+    wall.radius = w == 0 ? 0.004 : 0.0;
+    r.walls.push_back(wall);
+  }
   // Two frames: the first with the contacts, the last without any.
   r.frames.push_back(recordFrame(0.0, r.particles, r.contacts));
   ParticleSet moved = r.particles;
@@ -117,6 +126,7 @@ class TestResultFile : public QObject {
     QVERIFY(back.contacts == written.contacts);
     QVERIFY(back.time_series == written.time_series);
     QVERIFY(back.frames == written.frames);
+    QVERIFY(back.walls == written.walls);  // a cylinder's radius too
     QCOMPARE(back.stage, written.stage);
     QCOMPARE(back.scene_json, written.scene_json);
     QCOMPARE(QString::fromStdString(back.program_version).isEmpty(), false);

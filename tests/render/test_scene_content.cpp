@@ -140,6 +140,34 @@ class TestSceneContent : public QObject {
     QCOMPARE(b.hi.z(), 0.005);
   }
 
+  void cylinderWallIsFacetsAroundItsAxis() {
+    // A cylinder cell (curved side, base, top): the side is 48 facets on its radius over
+    // the base-to-top height, the base spans the cylinder, chains end on the curved wall.
+    auto frame = std::make_shared<Frame>(*test::syntheticFrame());
+    const double radius = 0.008;
+    WallState side;
+    side.radius = radius;
+    WallState base = frame->walls[4], top = frame->walls[5];
+    frame->walls = {side, base, top};
+    const auto quads = wallQuads(*frame);
+    QCOMPARE(quads.size(), std::size_t(48 + 2));
+    for (std::size_t k = 0; k < 48; ++k) {
+      for (const Vec3& c : quads[k].corners) {
+        QVERIFY(std::abs(std::hypot(c.x(), c.y()) - radius) < 1e-12);
+        QVERIFY(std::abs(std::abs(c.z()) - 0.005) < 1e-12);
+      }
+    }
+    for (const Vec3& c : quads[48].corners) {
+      QCOMPARE(std::abs(c.x()), radius);
+      QCOMPARE(c.z(), -0.005);
+    }
+    const Bounds b = frameBounds(*frame);
+    QVERIFY(std::abs(b.hi.x() - radius) < 1e-12);
+    const Vec3 x(0.003, 0.004, 0.001);
+    const Vec3 touch = side.nearestPoint(x);
+    QVERIFY((touch - Vec3(0.6 * radius, 0.8 * radius, 0.001)).norm() < 1e-15);
+  }
+
   void presetCameraFitsTheBoundingSphere() {
     Bounds b{Vec3(-1, -1, -1), Vec3(1, 1, 1)};
     for (CameraPreset p :

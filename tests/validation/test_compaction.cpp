@@ -117,8 +117,6 @@ class TestCompaction : public QObject {
   void badInputIsRefused() {
     Scene scene = oedometerScene();
     QVERIFY_THROWS_EXCEPTION(InputError, compact(ParticleSet{}, scene));
-    scene.specimen.container = Container::cylinder(kEdge, kEdge);
-    QVERIFY_THROWS_EXCEPTION(InputError, compact(cubicStack(), scene));
     scene = oedometerScene();
     scene.time.dt = 1e-5;  // far above the stable limit
     QVERIFY_THROWS_EXCEPTION(InputError, compact(cubicStack(), scene));

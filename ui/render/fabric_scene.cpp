@@ -367,6 +367,7 @@ struct FabricScene::Impl {
       for (int k = 0; k < 4; ++k) ids[k] = points->InsertNextPoint(q.corners[k].data());
       quads->InsertNextCell(4, ids);
       for (int k = 0; k < 4; ++k) {
+        if (!q.outlined[static_cast<std::size_t>(k)]) continue;
         const vtkIdType edge[2] = {ids[k], ids[(k + 1) % 4]};
         lines->InsertNextCell(2, edge);
       }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 namespace soilfabric::render {
 
@@ -198,7 +199,7 @@ ForceChains forceChains(const Frame& frame, const RenderOptions& options) {
       const std::size_t w = static_cast<std::size_t>(-c.b - 1);
       if (w >= frame.walls.size()) continue;
       const WallState& wall = frame.walls[w];
-      to = xa - wall.normal * (xa - wall.point).dot(wall.normal);  // contact point on the plane
+      to = wall.nearestPoint(xa);  // the contact point on the wall
     }
     chains.segments.push_back({xa, to, c.fn});
     chains.max_force = std::max(chains.max_force, c.fn);
@@ -254,6 +255,35 @@ int alignedAxis(const Vec3& normal) {
   return -1;
 }
 
+// A cylinder wall as kCylinderFacets flat facets around its axis, over the cell's extent
+// along the axis (its base and top when they are walls). Outlined by its two end rings
+// and every fourth seam, so the view stays readable.
+void appendCylinderFacets(const WallState& w, const Bounds& cell, std::vector<WallQuad>& quads) {
+  constexpr int kCylinderFacets = 48;
+  const Vec3 axis = w.normal.normalized();
+  const Vec3 a = axis.unitOrthogonal(), b = axis.cross(a);
+  // The cell's extent along the axis, from the corners of its bounds.
+  double from = std::numeric_limits<double>::max(), to = std::numeric_limits<double>::lowest();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 c((corner & 1) != 0 ? cell.hi.x() : cell.lo.x(),
+                 (corner & 2) != 0 ? cell.hi.y() : cell.lo.y(),
+                 (corner & 4) != 0 ? cell.hi.z() : cell.lo.z());
+    from = std::min(from, (c - w.point).dot(axis));
+    to = std::max(to, (c - w.point).dot(axis));
+  }
+  const auto rim = [&](int k, double along) {
+    const double angle = 2.0 * std::numbers::pi * k / kCylinderFacets;
+    return Vec3(w.point + along * axis +
+                w.radius * (std::cos(angle) * a + std::sin(angle) * b));
+  };
+  for (int k = 0; k < kCylinderFacets; ++k) {
+    WallQuad q;
+    q.corners = {rim(k, from), rim(k + 1, from), rim(k + 1, to), rim(k, to)};
+    q.outlined = {true, false, true, k % 4 == 0};
+    quads.push_back(q);
+  }
+}
+
 }  // namespace
 
 std::vector<WallQuad> wallQuads(const Frame& frame) {
@@ -264,6 +294,13 @@ std::vector<WallQuad> wallQuads(const Frame& frame) {
   for (const WallState& w : frame.walls) {
     const int axis = alignedAxis(w.normal);
     if (axis < 0) continue;
+    if (w.radius > 0.0) {  // an upright cylinder bounds the two other axes
+      for (int u : {(axis + 1) % 3, (axis + 2) % 3}) {
+        cell.lo[u] = w.point[u] - w.radius;
+        cell.hi[u] = w.point[u] + w.radius;
+      }
+      continue;
+    }
     if (w.normal[axis] > 0.0) {
       cell.lo[axis] = has_lo[axis] ? std::max(cell.lo[axis], w.point[axis]) : w.point[axis];
       has_lo[axis] = true;
@@ -275,6 +312,10 @@ std::vector<WallQuad> wallQuads(const Frame& frame) {
   std::vector<WallQuad> quads;
   for (const WallState& w : frame.walls) {
     const int axis = alignedAxis(w.normal);
+    if (w.radius > 0.0) {
+      appendCylinderFacets(w, cell, quads);
+      continue;
+    }
     WallQuad q;
     if (axis >= 0) {
       const int u = (axis + 1) % 3, v = (axis + 2) % 3;

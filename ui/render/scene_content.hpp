@@ -91,11 +91,14 @@ Bounds frameBounds(const Frame& frame);
 /// A wall drawn as a rectangle: four corners in order around it (m).
 struct WallQuad {
   std::array<Vec3, 4> corners;
+  /// Whether each edge (corner k to k + 1) belongs to the wall's outline.
+  std::array<bool, 4> outlined{true, true, true, true};
 };
 
 /// The walls of `frame` as rectangles. Axis-aligned walls span the cell the opposing walls
 /// bound (the particles' extent where a side has no wall); others a square of the
-/// particles' diagonal around the point nearest the particles' centre.
+/// particles' diagonal around the point nearest the particles' centre. A cylinder wall
+/// is 48 facets around its axis over the cell's extent along it.
 std::vector<WallQuad> wallQuads(const Frame& frame);
 
 }  // namespace soilfabric::render
