@@ -1,11 +1,11 @@
 #pragma once
 /// \file
-/// Discrete element simulation of spheres, plane walls and cylinder walls with the linear contact law
-/// (normal spring-dashpot, incremental tangential spring with Coulomb cap), velocity
-/// Verlet integration and a Verlet neighbour list. Forces are summed per particle in a
-/// fixed order, so results are identical for any number of OpenMP threads.
-/// Rolling resistance as in rolling_resistance.hpp. A guard stops the run when the state
-/// stops being finite or the energy grows beyond the work put in (gravity, moving walls).
+/// Discrete element simulation of spheres, plane walls and cylinder walls with the linear contact
+/// law (normal spring-dashpot, incremental tangential spring with Coulomb cap), velocity Verlet
+/// integration and a Verlet neighbour list. Forces are summed per particle in a fixed order, so
+/// results are identical for any number of OpenMP threads. Rolling resistance as in
+/// rolling_resistance.hpp. A guard stops the run when the state stops being finite or the energy
+/// grows beyond the work put in (gravity, moving walls).
 
 #include <cstdint>
 #include <optional>
@@ -39,11 +39,13 @@ struct WallServo {
 /// the inside of a cylinder (radius > 0) whose axis passes through `point` along `normal`,
 /// particles within `radius` of the axis (the curved side of a cylindrical cell).
 struct Wall {
-  Vec3 point = Vec3::Zero();       ///< A point of the plane, or of the cylinder's axis (m).
-  Vec3 normal = Vec3::UnitZ();     ///< Plane: unit normal towards the particles; cylinder: unit axis (-).
-  Vec3 velocity = Vec3::Zero();    ///< Wall velocity (m/s); set by the servo when there is one.
-  std::optional<WallServo> servo;  ///< Force control (planes only); none: the wall keeps `velocity`.
-  double radius = 0.0;             ///< 0: a plane; > 0: the cylinder's inner radius (m).
+  Vec3 point = Vec3::Zero();  ///< A point of the plane, or of the cylinder's axis (m).
+  Vec3 normal =
+      Vec3::UnitZ();  ///< Plane: unit normal towards the particles; cylinder: unit axis (-).
+  Vec3 velocity = Vec3::Zero();  ///< Wall velocity (m/s); set by the servo when there is one.
+  std::optional<WallServo>
+      servo;            ///< Force control (planes only); none: the wall keeps `velocity`.
+  double radius = 0.0;  ///< 0: a plane; > 0: the cylinder's inner radius (m).
   bool cylinder() const { return radius > 0.0; }
   bool operator==(const Wall&) const = default;
 };
@@ -172,8 +174,8 @@ class Simulation {
   std::vector<Vec3> force_, torque_;
   std::vector<Wall> walls_;
   std::vector<Vec3> wall_force_;
-  std::vector<int> wall_contacts_;    // particles touching each wall
-  std::vector<double> wall_damping_;  // summed dashpot coefficients of its contacts (N s/m)
+  std::vector<int> wall_contacts_;       // particles touching each wall
+  std::vector<double> wall_damping_;     // summed dashpot coefficients of its contacts (N s/m)
   std::vector<double> wall_normal_sum_;  // summed normal forces of its contacts (N)
 
   // Verlet list, its tangential histories and per-pair results.

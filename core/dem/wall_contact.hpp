@@ -11,8 +11,9 @@ namespace soilfabric::dem {
 
 /// A sphere against a wall.
 struct WallTouch {
-  double overlap = 0.0;          ///< r minus the centre's distance to the surface (m); <= 0: apart.
-  Vec3 normal = Vec3::UnitZ();   ///< Unit normal from the wall towards the sphere (-), when touching.
+  double overlap = 0.0;  ///< r minus the centre's distance to the surface (m); <= 0: apart.
+  Vec3 normal =
+      Vec3::UnitZ();  ///< Unit normal from the wall towards the sphere (-), when touching.
 };
 
 /// The sphere of centre `x` and radius `r` (m) against `wall`. For a cylinder, a sphere

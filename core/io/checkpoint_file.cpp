@@ -134,9 +134,10 @@ CheckpointFile readCheckpointFile(const std::string& path) {
   const std::vector<Vec3> normal = readVec3s(sim.get(), "wall_normal", walls, where);
   const std::vector<Vec3> velocity = readVec3s(sim.get(), "wall_velocity", walls, where);
   const std::vector<double> servo = hdf5::readDoubles(sim.get(), "wall_servo", walls, 4, where);
-  const std::vector<double> radius = hdf5::exists(sim.get(), "wall_radius")
-                                         ? hdf5::readDoubles(sim.get(), "wall_radius", walls, 1, where)
-                                         : std::vector<double>(walls, 0.0);
+  const std::vector<double> radius =
+      hdf5::exists(sim.get(), "wall_radius")
+          ? hdf5::readDoubles(sim.get(), "wall_radius", walls, 1, where)
+          : std::vector<double>(walls, 0.0);
   for (std::size_t w = 0; w < walls; ++w) {
     dem::Wall wall{point[w], normal[w], velocity[w], std::nullopt, radius[w]};
     if (servo[4 * w] != 0.0)

@@ -253,7 +253,8 @@ std::vector<WallState> readWalls(hid_t file, const std::string& context) {
     }
     if (!(radius[w] >= 0.0) || !std::isfinite(radius[w])) {
       throw InputError(where + ": wall " + std::to_string(w) + " has radius " +
-                       formatShort(radius[w]) + " m; allowed: 0 (a plane) or a cylinder radius > 0");
+                       formatShort(radius[w]) +
+                       " m; allowed: 0 (a plane) or a cylinder radius > 0");
     }
     walls[w] = {point[w], normal[w], velocity[w], load[w], area[w], radius[w]};
   }

@@ -179,9 +179,9 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   if (from != nullptr) {
     checkBelongs(*from, specimen);
     if (from->simulation.walls.size() != cell.walls().size()) {
-      throw InputError::field("checkpoint", std::to_string(from->simulation.walls.size()) + " walls",
-                              "must be of the scene's cell (" +
-                                  std::to_string(cell.walls().size()) + " walls)");
+      throw InputError::field(
+          "checkpoint", std::to_string(from->simulation.walls.size()) + " walls",
+          "must be of the scene's cell (" + std::to_string(cell.walls().size()) + " walls)");
     }
   }
   const std::unique_ptr<dem::Simulation> simulation =
@@ -197,7 +197,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     const Vec3 inward = sim.walls()[cell.piston()].normal;
     if (o.mode == PistonMode::Stress) {
       sim.setWallServo(cell.piston(), {levels[static_cast<std::size_t>(stage)] * cell.pistonArea(),
-                                     o.servo_gain, o.max_velocity});
+                                       o.servo_gain, o.max_velocity});
     } else {
       sim.setWallVelocity(cell.piston(), *o.velocity * inward);
     }

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
 /// Oedometric compaction (method.md, section 3): a packed specimen in a rigid cell, a box
-/// or an upright cylinder (fixed base and side walls), loaded by the top wall as a piston, stress-servoed or at a
-/// set speed, through one or more stress stages, with zero gravity by default. A stage
-/// ends when, at five settling checks in a row (one every 200 steps), its stress is held
-/// within the tolerance, the kinetic energy is below stop.kinetic_energy and the unbalanced
+/// or an upright cylinder (fixed base and side walls), loaded by the top wall as a piston,
+/// stress-servoed or at a set speed, through one or more stress stages, with zero gravity by
+/// default. A stage ends when, at five settling checks in a row (one every 200 steps), its stress
+/// is held within the tolerance, the kinetic energy is below stop.kinetic_energy and the unbalanced
 /// force ratio below stop.unbalanced_force (unless that is null). The run ends after the
 /// last stage, or at the time limit (time.t_end or time.steps) as a safety net.
 

@@ -8,9 +8,9 @@
 #include <numbers>
 #include <random>
 
+#include "common/error.hpp"
 #include "dem/container_walls.hpp"
 #include "dem/simulation.hpp"
-#include "common/error.hpp"
 #include "gsd/gsd_report.hpp"
 #include "oedometer/compaction.hpp"
 #include "packing/sequential_packing.hpp"
@@ -51,8 +51,8 @@ class TestCylinderCell : public QObject {
     // kept, and the contact lasts pi sqrt(m / kn) (to 0.5 %).
     QFETCH(double, angle);
     const double r = 1e-3, radius = 5e-3, kn = 2e7, v = 0.3, vz = 0.05;
-    const Vec3 out(std::cos(angle * std::numbers::pi / 180), std::sin(angle * std::numbers::pi / 180),
-                   0.0);
+    const Vec3 out(std::cos(angle * std::numbers::pi / 180),
+                   std::sin(angle * std::numbers::pi / 180), 0.0);
     ParticleSet ps;
     ps.add((radius - r - 1e-6) * out, r, kDensity, -1);
     ps.velocity[0] = v * out + Vec3(0, 0, vz);
@@ -106,8 +106,8 @@ class TestCylinderCell : public QObject {
     for (int k = 0; k < 40; ++k) {
       const double angle = 2.0 * std::numbers::pi * (k % 10) / 10.0;
       const double rho = k % 20 < 10 ? 5e-3 : 2e-3;
-      ps.add(Vec3(rho * std::cos(angle), rho * std::sin(angle), (k / 20 - 0.5) * 4e-3), r,
-             kDensity, -1);
+      ps.add(Vec3(rho * std::cos(angle), rho * std::sin(angle), (k / 20 - 0.5) * 4e-3), r, kDensity,
+             -1);
       ps.velocity.back() = Vec3(u(rng), u(rng), u(rng));
     }
     Simulation sim(ps, cylinderWalls(radius, -5e-3, 5e-3),
@@ -129,10 +129,10 @@ class TestCylinderCell : public QObject {
     ps.add(Vec3::Zero(), 1e-3, kDensity, -1);
     Simulation sim(ps, {cylinderWall(4e-3)}, frictionless(1e6, 1e-7));
     QVERIFY_THROWS_EXCEPTION(InputError, sim.setWallServo(0, {1.0, 0.2, 0.1}));
-    QVERIFY_THROWS_EXCEPTION(InputError,
-                             Simulation(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(),
-                                                  std::nullopt, -1.0}},
-                                        frictionless(1e6, 1e-7)));
+    QVERIFY_THROWS_EXCEPTION(
+        InputError,
+        Simulation(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), std::nullopt, -1.0}},
+                   frictionless(1e6, 1e-7)));
   }
 
   void pressedTetrahedronLoadsTheCurvedWall() {
@@ -154,7 +154,7 @@ class TestCylinderCell : public QObject {
     scene.contact.restitution = 0.2;
     scene.time.t_end = 0.02;
     scene.stop.kinetic_energy = 1e-14;
-    oedometer::OedometerSection o;
+    OedometerSection o;
     o.stress = 1e3;
     scene.oedometer = o;
     const oedometer::CompactionResult res = oedometer::compact(ps, scene);
@@ -196,7 +196,7 @@ class TestCylinderCell : public QObject {
     Scene scene;
     scene.specimen.container = container;
     scene.time.t_end = 0.01;
-    oedometer::OedometerSection o;
+    OedometerSection o;
     o.stress = 1e4;
     o.tolerance = 0.02;
     scene.oedometer = o;

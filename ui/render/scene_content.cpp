@@ -273,8 +273,7 @@ void appendCylinderFacets(const WallState& w, const Bounds& cell, std::vector<Wa
   }
   const auto rim = [&](int k, double along) {
     const double angle = 2.0 * std::numbers::pi * k / kCylinderFacets;
-    return Vec3(w.point + along * axis +
-                w.radius * (std::cos(angle) * a + std::sin(angle) * b));
+    return Vec3(w.point + along * axis + w.radius * (std::cos(angle) * a + std::sin(angle) * b));
   };
   for (int k = 0; k < kCylinderFacets; ++k) {
     WallQuad q;
