@@ -19,6 +19,9 @@ namespace {
 // steps anyway, and the check costs a pass over all particles.
 constexpr int kFiniteCheckEvery = 16;
 
+// pair_overlap_ of a listed pair not computed since its springs were carried over.
+constexpr double kSpringsCarried = -1.0;
+
 // Below this many particles a parallel region costs more than it saves.
 constexpr std::size_t kParallelFrom = 2048;
 
@@ -167,6 +170,10 @@ Simulation::Simulation(const SimulationCheckpoint& c, const SimulationSettings& 
   wall_rolling_ = c.wall_rolling;
   built_at_ = c.built_at;
   deriveListArrays();
+  // The particles may already have moved up to half the skin since the list was built
+  // (built_at_), and may move up to half of it more: twice the reach keeps every wall
+  // they can touch before the next build.
+  buildWallList(2.0 * skin_);
   energy_start_ = c.energy_start;
   wall_work_ = c.wall_work;
   wall_work_gross_ = c.wall_work_gross;
@@ -381,6 +388,29 @@ void Simulation::buildNeighbourList() {
   rolling_ = std::move(rolling);
   built_at_ = p_.position;
   deriveListArrays();
+  buildWallList(skin_);
+}
+
+void Simulation::buildWallList(double reach) {
+  const std::size_t n = p_.size(), walls = walls_.size();
+  if (walls > 255) throw InputError::field("walls", std::to_string(walls), "at most 255 walls");
+  wall_near_offset_.assign(n + 1, 0);
+  wall_near_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t w = 0; w < walls; ++w) {
+      // A gap below the skin, or a spring left from a contact (a checkpoint's), keeps the
+      // wall in the particle's list.
+      const std::size_t slot = i * walls + w;
+      if (wallGap(walls_[w], p_.position[i], p_.radius[i]) < reach ||
+          wall_shear_[slot] != Vec3::Zero() || wall_rolling_[slot] != Vec3::Zero() ||
+          wall_overlap_[slot] != 0.0) {
+        wall_near_.push_back(static_cast<std::uint8_t>(w));
+      }
+    }
+    wall_near_offset_[i + 1] = static_cast<std::int32_t>(wall_near_.size());
+  }
+  walls_built_at_.resize(walls);
+  for (std::size_t w = 0; w < walls; ++w) walls_built_at_[w] = walls_[w].point;
 }
 
 void Simulation::deriveListArrays() {
@@ -390,7 +420,14 @@ void Simulation::deriveListArrays() {
   pair_lever_.assign(m, Vec3::Zero());
   pair_rolling_moment_.assign(features_.rolling ? m : 0, Vec3::Zero());
   pair_fn_.assign(m, 0.0);
-  pair_overlap_.assign(m, 0.0);
+  // A pair whose springs came over from the old list (or a checkpoint) is marked with a
+  // negative overlap, so the force loop clears them if it finds the pair apart; every
+  // other pair at 0 has zero springs, and an apart pair costs no spring reads.
+  pair_overlap_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const bool springs = shear_[k] != Vec3::Zero() || rolling_[k] != Vec3::Zero();
+    pair_overlap_[k] = springs ? kSpringsCarried : 0.0;
+  }
   // Damping depends on the pair's masses only: computed here, not at every step (the
   // restitution conversion costs a log and two square roots).
   pair_m_eff_.resize(m);
@@ -419,6 +456,11 @@ void Simulation::deriveListArrays() {
 
 bool Simulation::needsRebuild() const {
   const double limit = 0.25 * skin_ * skin_;  // half the skin, squared
+  // A wall that moved half the skin towards a particle may close a gap of the skin with
+  // it (the particle moving the other half).
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (wallShift(walls_[w], walls_built_at_[w]) > 0.5 * skin_) return true;
+  }
   const std::size_t n = p_.size();
   double worst = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n > kParallelFrom)
@@ -486,12 +528,10 @@ void Simulation::computeForcesFor() {
     const double distance = apart ? 0.0 : std::sqrt(distance2);
     const double overlap = reach - distance;
     if (apart || overlap <= 0.0) {
-      // A pair that did not touch at its last computation has its results zero already,
-      // and its springs too unless a list rebuild carried them over: most listed pairs
-      // stay apart, and rewriting them every step is memory traffic for nothing.
-      const bool springs =
-          (Friction && shear_[kk] != Vec3::Zero()) || (Rolling && rolling_[kk] != Vec3::Zero());
-      if (pair_overlap_[kk] != 0.0 || springs) {
+      // A pair that did not touch at its last computation has its results and springs
+      // zero already (carried springs are marked, see deriveListArrays): most listed
+      // pairs stay apart, and rewriting them every step is memory traffic for nothing.
+      if (pair_overlap_[kk] != 0.0) {
         shear_[kk].setZero();
         rolling_[kk].setZero();
         pair_force_[kk].setZero();
@@ -541,7 +581,8 @@ void Simulation::computeForcesFor() {
         if (Rolling) t -= pair_rolling_moment_[static_cast<std::size_t>(~code)];
       }
     }
-    for (std::size_t w = 0; w < walls; ++w) {
+    for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
+      const std::size_t w = wall_near_[static_cast<std::size_t>(e)];
       const std::size_t slot = i * walls + w;
       const Wall& wall = walls_[w];
       const WallTouch touch = touchWall(wall, p_.position[i], p_.radius[i]);
@@ -584,7 +625,8 @@ void Simulation::computeForcesFor() {
   std::fill(wall_damping_.begin(), wall_damping_.end(), 0.0);
   std::fill(wall_normal_sum_.begin(), wall_normal_sum_.end(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t w = 0; w < walls; ++w) {
+    for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
+      const std::size_t w = wall_near_[static_cast<std::size_t>(e)];
       const std::size_t slot = i * walls + w;
       if (!(wall_overlap_[slot] > 0.0)) continue;
       wall_force_[w] -= wall_particle_force_[slot];
@@ -667,7 +709,8 @@ double Simulation::kineticEnergy() const {
 double Simulation::elasticEnergy() const {
   double e = 0.0;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    e += 0.5 * settings_.particle.kn * pair_overlap_[k] * pair_overlap_[k] +
+    const double overlap = std::max(pair_overlap_[k], 0.0);  // not the carried-springs mark
+    e += 0.5 * settings_.particle.kn * overlap * overlap +
          0.5 * settings_.particle.kt * shear_[k].squaredNorm();
   }
   for (std::size_t s = 0; s < wall_overlap_.size(); ++s) {
@@ -746,7 +789,8 @@ std::size_t Simulation::memoryBytes() const {
        bytesOf(pair_lever_) + bytesOf(pair_rolling_moment_) + bytesOf(pair_fn_) +
        bytesOf(pair_overlap_) + bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
   b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_overlap_) +
-       bytesOf(wall_particle_force_);
+       bytesOf(wall_particle_force_) + bytesOf(wall_near_offset_) + bytesOf(wall_near_) +
+       bytesOf(walls_built_at_);
   b += bytesOf(walls_) + bytesOf(wall_force_) + bytesOf(wall_contacts_) + bytesOf(wall_damping_) +
        bytesOf(wall_force_before_);
   return b;

@@ -157,6 +157,8 @@ class Simulation {
   };
   void setUpParticles();  // masses, skin, damping, features and zeroed work arrays
   void buildNeighbourList();
+  // wall_near_* from the positions now: walls with a gap below `reach` (m).
+  void buildWallList(double reach);
   void deriveListArrays();  // per-pair masses, damping and incidence lists from pairs_
   void computeForces();
   template <bool Friction, bool Damping, bool Rolling, bool Gravity>
@@ -190,6 +192,11 @@ class Simulation {
   std::vector<double> wall_gn_;               // normal damping of each particle on a wall (1/s)
   // Per particle, the pairs it is in (CSR), for a fixed-order sum.
   std::vector<std::int32_t> incidence_offset_, incidence_pair_;
+  // Walls each particle may touch before the next list build (gap below the skin), in
+  // wall order (CSR): most particles are far from every wall and skip the wall loop.
+  std::vector<std::int32_t> wall_near_offset_;
+  std::vector<std::uint8_t> wall_near_;
+  std::vector<Vec3> walls_built_at_;  // wall points at the last list build (m)
   // Wall contacts: per particle and wall.
   std::vector<Vec3> wall_shear_, wall_rolling_;
   std::vector<double> wall_fn_, wall_overlap_;

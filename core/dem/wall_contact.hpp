@@ -31,4 +31,19 @@ struct WallTouch {
   return {r + rho - wall.radius, -radial / rho};
 }
 
+/// The gap between the sphere (x, r) and `wall` (m), < 0 when they overlap.
+inline double wallGap(const Wall& wall, const Vec3& x, double r) {
+  const Vec3 d = x - wall.point;
+  if (!wall.cylinder()) return d.dot(wall.normal) - r;
+  return wall.radius - (d - d.dot(wall.normal) * wall.normal).norm() - r;
+}
+
+/// How far `wall` has moved towards or away from its particles since it was at `from` (m):
+/// along the normal for a plane, across the axis for a cylinder.
+inline double wallShift(const Wall& wall, const Vec3& from) {
+  const Vec3 d = wall.point - from;
+  const double along = d.dot(wall.normal);
+  return wall.cylinder() ? (d - along * wall.normal).norm() : std::abs(along);
+}
+
 }  // namespace soilfabric::dem
