@@ -19,11 +19,34 @@ namespace {
 // steps anyway, and the check costs a pass over all particles.
 constexpr int kFiniteCheckEvery = 16;
 
+// Below this many particles a parallel region costs more than it saves.
+constexpr std::size_t kParallelFrom = 2048;
+
+// Parallel loops that produce sums or lists work on fixed chunks of this many items, the
+// chunks' results combined in chunk order: the same bits for any thread count.
+constexpr std::size_t kChunk = 4096;
+
+std::size_t chunkCount(std::size_t n) { return (n + kChunk - 1) / kChunk; }
+
+// sum over k < n of term(k), summed chunk by chunk (deterministic, see kChunk).
+template <typename Term>
+double chunkedSum(std::size_t n, Term&& term) {
+  const std::size_t chunks = chunkCount(n);
+  std::vector<double> partial(chunks, 0.0);
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    double sum = 0.0;
+    for (std::size_t k = c * kChunk, end = std::min(n, k + kChunk); k < end; ++k) sum += term(k);
+    partial[c] = sum;
+  }
+  double total = 0.0;
+  for (double v : partial) total += v;
+  return total;
+}
+
 // pair_overlap_ of a listed pair not computed since its springs were carried over.
 constexpr double kSpringsCarried = -1.0;
 
-// Below this many particles a parallel region costs more than it saves.
-constexpr std::size_t kParallelFrom = 2048;
 
 struct ContactForce {
   Vec3 force = Vec3::Zero();  // on the first body (N)
@@ -335,10 +358,12 @@ void Simulation::orderByCell() {
 }
 
 double Simulation::totalEnergy() const {
-  double potential = 0.0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (p_.fixed[i] == 0) potential -= mass_[i] * settings_.gravity.dot(p_.position[i]);
-  }
+  const double potential =
+      settings_.gravity == Vec3::Zero()
+          ? 0.0
+          : chunkedSum(p_.size(), [&](std::size_t i) {
+              return p_.fixed[i] != 0 ? 0.0 : -mass_[i] * settings_.gravity.dot(p_.position[i]);
+            });
   return kineticEnergy() + elasticEnergy() + potential;
 }
 
@@ -357,19 +382,31 @@ void Simulation::buildNeighbourList() {
     SphereGrid grid(lo, hi, *r_min, *r_max, 4.0 * static_cast<double>(n) + 1024.0);
     for (std::size_t i = 0; i < n; ++i)
       grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
-    for (std::size_t i = 0; i < n; ++i) {
-      grid.forEachNear(p_.position[i], p_.radius[i] + skin_, [&](std::int32_t j) {
-        if (static_cast<std::size_t>(j) <= i) return true;
-        const double reach = p_.radius[i] + p_.radius[static_cast<std::size_t>(j)] + skin_;
-        if ((p_.position[static_cast<std::size_t>(j)] - p_.position[i]).squaredNorm() <
-            reach * reach) {
-          pairs.push_back({static_cast<std::int32_t>(i), j});
-        }
-        return true;
-      });
+    // Chunks of particles searched in parallel, each chunk's pairs sorted: the chunks
+    // hold increasing i, so their concatenation is the sorted list.
+    const std::size_t chunks = chunkCount(n);
+    std::vector<std::vector<Pair>> found(chunks);
+#pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
+    for (std::size_t c = 0; c < chunks; ++c) {
+      std::vector<Pair>& out = found[c];
+      for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
+        grid.forEachNear(p_.position[i], p_.radius[i] + skin_, [&](std::int32_t j) {
+          if (static_cast<std::size_t>(j) <= i) return true;
+          const double reach = p_.radius[i] + p_.radius[static_cast<std::size_t>(j)] + skin_;
+          if ((p_.position[static_cast<std::size_t>(j)] - p_.position[i]).squaredNorm() <
+              reach * reach) {
+            out.push_back({static_cast<std::int32_t>(i), j});
+          }
+          return true;
+        });
+      }
+      std::sort(out.begin(), out.end(),
+                [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
     }
-    std::sort(pairs.begin(), pairs.end(),
-              [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+    std::size_t total = 0;
+    for (const std::vector<Pair>& f : found) total += f.size();
+    pairs.reserve(total);
+    for (const std::vector<Pair>& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
   }
   // Carry tangential springs over from the old list (both sorted: one merge).
   std::vector<Vec3> shear(pairs.size(), Vec3::Zero()), rolling(pairs.size(), Vec3::Zero());
@@ -432,6 +469,7 @@ void Simulation::deriveListArrays() {
   // restitution conversion costs a log and two square roots).
   pair_m_eff_.resize(m);
   pair_gn_.resize(m);
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::size_t k = 0; k < m; ++k) {
     const auto i = static_cast<std::size_t>(pairs_[k].i), j = static_cast<std::size_t>(pairs_[k].j);
     pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
@@ -618,21 +656,36 @@ void Simulation::computeForcesFor() {
     force_[i] = f;
     torque_[i] = t;
   }
-  // Wall totals, particles in id order for every wall (fixed order: thread-independent),
-  // read in memory order; only touching slots add anything.
+  // Wall totals: per chunk of particles (in internal order) then over the chunks in
+  // order, so the sums are the same for any thread count; only touching slots add.
+  const std::size_t chunks = chunkCount(n);
+  wall_partial_.assign(chunks * walls, WallTotals{});
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    WallTotals* totals = &wall_partial_[c * walls];
+    for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
+      for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
+        const std::size_t w = wall_near_[static_cast<std::size_t>(e)];
+        const std::size_t slot = i * walls + w;
+        if (!(wall_overlap_[slot] > 0.0)) continue;
+        totals[w].force -= wall_particle_force_[slot];
+        totals[w].normal += wall_fn_[slot];
+        ++totals[w].contacts;
+        totals[w].damping += wall_gn_[i] * mass_[i];
+      }
+    }
+  }
   std::fill(wall_force_.begin(), wall_force_.end(), Vec3::Zero());
   std::fill(wall_contacts_.begin(), wall_contacts_.end(), 0);
   std::fill(wall_damping_.begin(), wall_damping_.end(), 0.0);
   std::fill(wall_normal_sum_.begin(), wall_normal_sum_.end(), 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
-      const std::size_t w = wall_near_[static_cast<std::size_t>(e)];
-      const std::size_t slot = i * walls + w;
-      if (!(wall_overlap_[slot] > 0.0)) continue;
-      wall_force_[w] -= wall_particle_force_[slot];
-      wall_normal_sum_[w] += wall_fn_[slot];
-      ++wall_contacts_[w];
-      wall_damping_[w] += wall_gn_[i] * mass_[i];
+  for (std::size_t c = 0; c < chunks; ++c) {
+    for (std::size_t w = 0; w < walls; ++w) {
+      const WallTotals& t = wall_partial_[c * walls + w];
+      wall_force_[w] += t.force;
+      wall_normal_sum_[w] += t.normal;
+      wall_contacts_[w] += t.contacts;
+      wall_damping_[w] += t.damping;
     }
   }
 }
@@ -668,7 +721,11 @@ StepStatus Simulation::step(std::int64_t count) {
     time_ += dt;
     ++steps_;
     if (steps_ % kFiniteCheckEvery == 0 || s + 1 == count) {
-      for (std::size_t i = 0; i < n; ++i) {
+      bool finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : finite) if (n > kParallelFrom)
+      for (std::size_t i = 0; i < n; ++i)
+        finite = finite && p_.position[i].allFinite() && p_.velocity[i].allFinite();
+      for (std::size_t i = 0; !finite && i < n; ++i) {  // name the first bad particle
         if (!p_.position[i].allFinite() || !p_.velocity[i].allFinite()) {
           return {false, "state of particle " + std::to_string(id_of_[i]) +
                              " is not finite at t = " + formatShort(time_) + " s (step " +
@@ -696,28 +753,25 @@ StepStatus Simulation::step(std::int64_t count) {
 }
 
 double Simulation::kineticEnergy() const {
-  double e = 0.0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (p_.fixed[i] != 0) continue;
+  return chunkedSum(p_.size(), [&](std::size_t i) {
+    if (p_.fixed[i] != 0) return 0.0;
     const double inertia = 0.4 * mass_[i] * p_.radius[i] * p_.radius[i];
-    e += 0.5 * mass_[i] * p_.velocity[i].squaredNorm() +
-         0.5 * inertia * p_.angular_velocity[i].squaredNorm();
-  }
-  return e;
+    return 0.5 * mass_[i] * p_.velocity[i].squaredNorm() +
+           0.5 * inertia * p_.angular_velocity[i].squaredNorm();
+  });
 }
 
 double Simulation::elasticEnergy() const {
-  double e = 0.0;
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+  const double pairs = chunkedSum(pairs_.size(), [&](std::size_t k) {
     const double overlap = std::max(pair_overlap_[k], 0.0);  // not the carried-springs mark
-    e += 0.5 * settings_.particle.kn * overlap * overlap +
-         0.5 * settings_.particle.kt * shear_[k].squaredNorm();
-  }
-  for (std::size_t s = 0; s < wall_overlap_.size(); ++s) {
-    e += 0.5 * settings_.wall.kn * wall_overlap_[s] * wall_overlap_[s] +
-         0.5 * settings_.wall.kt * wall_shear_[s].squaredNorm();
-  }
-  return e;
+    return 0.5 * settings_.particle.kn * overlap * overlap +
+           0.5 * settings_.particle.kt * shear_[k].squaredNorm();
+  });
+  const double walls = chunkedSum(wall_overlap_.size(), [&](std::size_t s) {
+    return 0.5 * settings_.wall.kn * wall_overlap_[s] * wall_overlap_[s] +
+           0.5 * settings_.wall.kt * wall_shear_[s].squaredNorm();
+  });
+  return pairs + walls;
 }
 
 ParticleSet Simulation::state() const {

@@ -179,6 +179,12 @@ class Simulation {
   std::vector<int> wall_contacts_;       // particles touching each wall
   std::vector<double> wall_damping_;     // summed dashpot coefficients of its contacts (N s/m)
   std::vector<double> wall_normal_sum_;  // summed normal forces of its contacts (N)
+  struct WallTotals {  // one chunk of particles' share of a wall's sums
+    Vec3 force = Vec3::Zero();
+    double normal = 0.0, damping = 0.0;
+    int contacts = 0;
+  };
+  std::vector<WallTotals> wall_partial_;  // per chunk and wall, reused every step
 
   // Verlet list, its tangential histories and per-pair results.
   std::vector<Pair> pairs_;

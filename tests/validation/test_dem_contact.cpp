@@ -296,30 +296,33 @@ class TestDemContact : public QObject {
   }
 
   void identicalForOneTwoAndFourThreads() {
-    // 4096 spheres (above the parallel threshold) on a lattice, colliding at random in a
-    // box of six walls: one moving in, one servo-driven, so that every parallel loop
-    // (pairs, wall contacts, integration, servo, rebuild check) runs on 1, 2 and 4 threads.
+    // 6144 spheres (above the parallel threshold, and more than one chunk of the chunked
+    // sums and list build) on a lattice, colliding at random in a box of six walls: one
+    // moving in, one servo-driven, so that every parallel loop (pairs, wall contacts,
+    // integration, servo, rebuild check, list build, energies) runs on 1, 2 and 4 threads.
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     ParticleSet ps;
-    for (int k = 0; k < 4096; ++k) {
+    for (int k = 0; k < 6144; ++k) {
       ps.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 5e-5 * (k % 3), kDensity,
              -1);  // no overlaps
       ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 0.5;
     }
     const double lo = -0.6e-3, hi = 15 * 1.05e-3 + 0.6e-3;  // m, 0.1 mm from the largest
+    const double top = 23 * 1.05e-3 + 0.6e-3;
     const std::vector<Wall> box = {
         {Vec3(lo, 0, 0), Vec3::UnitX(), Vec3::Zero(), {}},
         {Vec3(hi, 0, 0), -Vec3::UnitX(), Vec3::Zero(), WallServo{0.5, 0.5, 0.05}},
         {Vec3(0, lo, 0), Vec3::UnitY(), Vec3::Zero(), {}},
         {Vec3(0, hi, 0), -Vec3::UnitY(), Vec3::Zero(), {}},
         {Vec3(0, 0, lo), Vec3::UnitZ(), Vec3::Zero(), {}},
-        {Vec3(0, 0, hi), -Vec3::UnitZ(), Vec3(0, 0, -0.05), {}}};
+        {Vec3(0, 0, top), -Vec3::UnitZ(), Vec3(0, 0, -0.05), {}}};
     SimulationSettings s;
     s.dt = 2e-7;
     std::vector<ParticleSet> results;
     std::vector<std::vector<double>> loads;
     std::vector<std::vector<Wall>> walls;
+    std::vector<std::vector<double>> energies;
     for (int threads : {1, 2, 4}) {
       omp_set_num_threads(threads);
       Simulation sim(ps, box, s);
@@ -330,6 +333,7 @@ class TestDemContact : public QObject {
         for (std::size_t w = 0; w < box.size(); ++w) loads.back().push_back(sim.wallLoad(w));
       }
       QVERIFY(sim.kineticEnergy() < 0.999 * start);  // damped collisions did happen
+      energies.push_back({sim.kineticEnergy(), sim.elasticEnergy()});
       results.push_back(sim.state());
       walls.push_back(sim.walls());
     }
@@ -338,6 +342,8 @@ class TestDemContact : public QObject {
     QCOMPARE(loads[1], loads[0]);
     QCOMPARE(loads[2], loads[0]);
     QVERIFY(walls[1] == walls[0] && walls[2] == walls[0]);
+    QCOMPARE(energies[1], energies[0]);
+    QCOMPARE(energies[2], energies[0]);
     QVERIFY(walls[0][1].point.x() < hi);  // the servo drove its wall in
   }
 
