@@ -47,7 +47,6 @@ double chunkedSum(std::size_t n, Term&& term) {
 // pair_overlap_ of a listed pair not computed since its springs were carried over.
 constexpr double kSpringsCarried = -1.0;
 
-
 struct ContactForce {
   Vec3 force = Vec3::Zero();  // on the first body (N)
   double fn = 0.0;            // normal force, > 0 pushes apart (N)
@@ -189,14 +188,12 @@ Simulation::Simulation(const SimulationCheckpoint& c, const SimulationSettings& 
   for (std::size_t k = 0; k < m; ++k) pairs_[k] = {c.pair_i[k], c.pair_j[k]};
   shear_ = c.shear;
   rolling_ = c.rolling;
-  wall_shear_ = c.wall_shear;
-  wall_rolling_ = c.wall_rolling;
   built_at_ = c.built_at;
   deriveListArrays();
   // The particles may already have moved up to half the skin since the list was built
   // (built_at_), and may move up to half of it more: twice the reach keeps every wall
-  // they can touch before the next build.
-  buildWallList(2.0 * skin_);
+  // they can touch before the next build. The springs come from the checkpoint's slots.
+  buildWallList(2.0 * skin_, &c.wall_shear, &c.wall_rolling);
   energy_start_ = c.energy_start;
   wall_work_ = c.wall_work;
   wall_work_gross_ = c.wall_work_gross;
@@ -218,8 +215,17 @@ SimulationCheckpoint Simulation::checkpoint() const {
   }
   c.shear = shear_;
   c.rolling = rolling_;
-  c.wall_shear = wall_shear_;
-  c.wall_rolling = wall_rolling_;
+  // Every particle-wall slot, as the file has them (entries only for the listed walls).
+  const std::size_t walls = walls_.size();
+  c.wall_shear.assign(p_.size() * walls, Vec3::Zero());
+  c.wall_rolling.assign(p_.size() * walls, Vec3::Zero());
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
+      const std::size_t slot = i * walls + wall_near_[static_cast<std::size_t>(e)];
+      c.wall_shear[slot] = wall_shear_[static_cast<std::size_t>(e)];
+      c.wall_rolling[slot] = wall_rolling_[static_cast<std::size_t>(e)];
+    }
+  }
   c.built_at = built_at_;
   c.energy_start = energy_start_;
   c.wall_work = wall_work_;
@@ -252,11 +258,8 @@ void Simulation::setUpParticles() {
   wall_contacts_.assign(walls_.size(), 0);
   wall_damping_.assign(walls_.size(), 0.0);
   wall_normal_sum_.assign(walls_.size(), 0.0);
-  wall_shear_.assign(n * walls_.size(), Vec3::Zero());
-  wall_rolling_.assign(n * walls_.size(), Vec3::Zero());
-  wall_fn_.assign(n * walls_.size(), 0.0);
-  wall_overlap_.assign(n * walls_.size(), 0.0);
-  wall_particle_force_.assign(n * walls_.size(), Vec3::Zero());
+  wall_near_offset_.assign(n + 1, 0);  // no wall entries until the first list build
+  wall_near_.clear();
 }
 
 void Simulation::setWallVelocity(std::size_t w, const Vec3& v) {
@@ -291,7 +294,7 @@ void Simulation::driveServoWalls() {
 }
 
 double Simulation::unbalancedForceRatio() const {
-  const std::size_t n = p_.size(), walls = walls_.size();
+  const std::size_t n = p_.size();
   std::vector<char> touching(n, 0);
   double fn_sum = 0.0;
   std::size_t contacts = 0;
@@ -302,11 +305,14 @@ double Simulation::unbalancedForceRatio() const {
     fn_sum += std::abs(pair_fn_[k]);
     ++contacts;
   }
-  for (std::size_t slot = 0; slot < wall_overlap_.size(); ++slot) {
-    if (wall_overlap_[slot] <= 0.0) continue;
-    touching[slot / walls] = 1;
-    fn_sum += std::abs(wall_fn_[slot]);
-    ++contacts;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (auto e = static_cast<std::size_t>(wall_near_offset_[i]);
+         e < static_cast<std::size_t>(wall_near_offset_[i + 1]); ++e) {
+      if (wall_overlap_[e] <= 0.0) continue;
+      touching[i] = 1;
+      fn_sum += std::abs(wall_fn_[e]);
+      ++contacts;
+    }
   }
   double net = 0.0;
   std::size_t bodies = 0;
@@ -359,11 +365,9 @@ void Simulation::orderByCell() {
 
 double Simulation::totalEnergy() const {
   const double potential =
-      settings_.gravity == Vec3::Zero()
-          ? 0.0
-          : chunkedSum(p_.size(), [&](std::size_t i) {
-              return p_.fixed[i] != 0 ? 0.0 : -mass_[i] * settings_.gravity.dot(p_.position[i]);
-            });
+      settings_.gravity == Vec3::Zero() ? 0.0 : chunkedSum(p_.size(), [&](std::size_t i) {
+        return p_.fixed[i] != 0 ? 0.0 : -mass_[i] * settings_.gravity.dot(p_.position[i]);
+      });
   return kineticEnergy() + elasticEnergy() + potential;
 }
 
@@ -428,24 +432,46 @@ void Simulation::buildNeighbourList() {
   buildWallList(skin_);
 }
 
-void Simulation::buildWallList(double reach) {
+void Simulation::buildWallList(double reach, const std::vector<Vec3>* slot_shear,
+                               const std::vector<Vec3>* slot_rolling) {
   const std::size_t n = p_.size(), walls = walls_.size();
   if (walls > 255) throw InputError::field("walls", std::to_string(walls), "at most 255 walls");
-  wall_near_offset_.assign(n + 1, 0);
-  wall_near_.clear();
+  std::vector<std::int32_t> offset(n + 1, 0);
+  std::vector<std::uint8_t> near;
+  std::vector<Vec3> shear, rolling, force;
+  std::vector<double> fn, overlap;
   for (std::size_t i = 0; i < n; ++i) {
+    // The particle's old entries, in wall order like the new ones: one merge.
+    auto old = static_cast<std::size_t>(wall_near_offset_[i]);
+    const auto old_end = static_cast<std::size_t>(wall_near_offset_[i + 1]);
     for (std::size_t w = 0; w < walls; ++w) {
-      // A gap below the skin, or a spring left from a contact (a checkpoint's), keeps the
-      // wall in the particle's list.
+      while (old < old_end && wall_near_[old] < w) ++old;
+      const bool had = old < old_end && wall_near_[old] == w;
       const std::size_t slot = i * walls + w;
-      if (wallGap(walls_[w], p_.position[i], p_.radius[i]) < reach ||
-          wall_shear_[slot] != Vec3::Zero() || wall_rolling_[slot] != Vec3::Zero() ||
-          wall_overlap_[slot] != 0.0) {
-        wall_near_.push_back(static_cast<std::uint8_t>(w));
+      const Vec3 s = had ? wall_shear_[old] : slot_shear ? (*slot_shear)[slot] : Vec3::Zero();
+      const Vec3 r = had ? wall_rolling_[old] : slot_rolling ? (*slot_rolling)[slot] : Vec3::Zero();
+      const double o = had ? wall_overlap_[old] : 0.0;
+      // A gap below the reach, or a contact still open (springs or overlap), keeps the
+      // wall in the particle's list.
+      if (wallGap(walls_[w], p_.position[i], p_.radius[i]) < reach || s != Vec3::Zero() ||
+          r != Vec3::Zero() || o != 0.0) {
+        near.push_back(static_cast<std::uint8_t>(w));
+        shear.push_back(s);
+        rolling.push_back(r);
+        overlap.push_back(o);
+        fn.push_back(had ? wall_fn_[old] : 0.0);
+        force.push_back(had ? wall_particle_force_[old] : Vec3::Zero());
       }
     }
-    wall_near_offset_[i + 1] = static_cast<std::int32_t>(wall_near_.size());
+    offset[i + 1] = static_cast<std::int32_t>(near.size());
   }
+  wall_near_offset_ = std::move(offset);
+  wall_near_ = std::move(near);
+  wall_shear_ = std::move(shear);
+  wall_rolling_ = std::move(rolling);
+  wall_fn_ = std::move(fn);
+  wall_overlap_ = std::move(overlap);
+  wall_particle_force_ = std::move(force);
   walls_built_at_.resize(walls);
   for (std::size_t w = 0; w < walls; ++w) walls_built_at_[w] = walls_[w].point;
 }
@@ -453,8 +479,7 @@ void Simulation::buildWallList(double reach) {
 void Simulation::deriveListArrays() {
   const std::size_t n = p_.size();
   const std::size_t m = pairs_.size();
-  pair_force_.assign(m, Vec3::Zero());
-  pair_lever_.assign(m, Vec3::Zero());
+  pair_result_.assign(m, PairResult{});
   pair_rolling_moment_.assign(features_.rolling ? m : 0, Vec3::Zero());
   pair_fn_.assign(m, 0.0);
   // A pair whose springs came over from the old list (or a checkpoint) is marked with a
@@ -572,8 +597,7 @@ void Simulation::computeForcesFor() {
       if (pair_overlap_[kk] != 0.0) {
         shear_[kk].setZero();
         rolling_[kk].setZero();
-        pair_force_[kk].setZero();
-        pair_lever_[kk].setZero();
+        pair_result_[kk] = PairResult{};
         if (Rolling) pair_rolling_moment_[kk].setZero();
         pair_fn_[kk] = pair_overlap_[kk] = 0.0;
       }
@@ -587,7 +611,7 @@ void Simulation::computeForcesFor() {
     const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
                                                             pair_gn_[kk], pp, dt, shear_[kk]);
     const Vec3 tangential = c.force - c.fn * normal;
-    pair_force_[kk] = c.force;
+    pair_result_[kk].force = c.force;
     Vec3 rolling_moment = Vec3::Zero();
     if (Rolling && pp.beta > 0.0) {
       const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
@@ -595,7 +619,7 @@ void Simulation::computeForcesFor() {
                                      c.fn, pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
     }
     // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
-    pair_lever_[kk] = normal.cross(tangential);
+    pair_result_[kk].lever = normal.cross(tangential);
     if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
     pair_fn_[kk] = c.fn;
     pair_overlap_[kk] = overlap;
@@ -610,19 +634,20 @@ void Simulation::computeForcesFor() {
     for (std::int32_t e = incidence_offset_[i]; e < incidence_offset_[i + 1]; ++e) {
       const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
       if (code >= 0) {
-        f += pair_force_[static_cast<std::size_t>(code)];
-        t -= p_.radius[i] * pair_lever_[static_cast<std::size_t>(code)];
+        const PairResult& r = pair_result_[static_cast<std::size_t>(code)];
+        f += r.force;
+        t -= p_.radius[i] * r.lever;
         if (Rolling) t += pair_rolling_moment_[static_cast<std::size_t>(code)];
       } else {
-        f -= pair_force_[static_cast<std::size_t>(~code)];
-        t -= p_.radius[i] * pair_lever_[static_cast<std::size_t>(~code)];
+        const PairResult& r = pair_result_[static_cast<std::size_t>(~code)];
+        f -= r.force;
+        t -= p_.radius[i] * r.lever;
         if (Rolling) t -= pair_rolling_moment_[static_cast<std::size_t>(~code)];
       }
     }
     for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
-      const std::size_t w = wall_near_[static_cast<std::size_t>(e)];
-      const std::size_t slot = i * walls + w;
-      const Wall& wall = walls_[w];
+      const auto slot = static_cast<std::size_t>(e);
+      const Wall& wall = walls_[wall_near_[slot]];
       const WallTouch touch = touchWall(wall, p_.position[i], p_.radius[i]);
       const double overlap = touch.overlap;
       if (overlap <= 0.0) {
@@ -665,8 +690,8 @@ void Simulation::computeForcesFor() {
     WallTotals* totals = &wall_partial_[c * walls];
     for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
       for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
-        const std::size_t w = wall_near_[static_cast<std::size_t>(e)];
-        const std::size_t slot = i * walls + w;
+        const auto slot = static_cast<std::size_t>(e);
+        const std::size_t w = wall_near_[slot];
         if (!(wall_overlap_[slot] > 0.0)) continue;
         totals[w].force -= wall_particle_force_[slot];
         totals[w].normal += wall_fn_[slot];
@@ -800,13 +825,13 @@ std::vector<ContactRow> Simulation::contacts() const {
     const std::size_t i = static_cast<std::size_t>(pairs_[k].i),
                       j = static_cast<std::size_t>(pairs_[k].j);
     const Vec3 normal = (p_.position[i] - p_.position[j]).normalized();
-    const double ft = (pair_force_[k] - pair_fn_[k] * normal).norm();
+    const double ft = (pair_result_[k].force - pair_fn_[k] * normal).norm();
     out.push_back({std::min(a, b), std::max(a, b), pair_fn_[k], ft, pair_overlap_[k]});
   }
-  const std::size_t walls = walls_.size();
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    for (std::size_t w = 0; w < walls; ++w) {
-      const std::size_t slot = i * walls + w;
+    for (auto slot = static_cast<std::size_t>(wall_near_offset_[i]);
+         slot < static_cast<std::size_t>(wall_near_offset_[i + 1]); ++slot) {
+      const std::size_t w = wall_near_[slot];
       if (wall_overlap_[slot] > 0.0) {
         const Vec3 normal = touchWall(walls_[w], p_.position[i], p_.radius[i]).normal;
         const double ft = (wall_particle_force_[slot] - wall_fn_[slot] * normal).norm();
@@ -839,9 +864,9 @@ std::size_t Simulation::memoryBytes() const {
   b += bytesOf(id_of_) + bytesOf(mass_) + bytesOf(inv_mass_) + bytesOf(inv_inertia_) +
        bytesOf(force_) + bytesOf(torque_) + bytesOf(wall_gn_) + bytesOf(built_at_) +
        bytesOf(incidence_offset_);
-  b += bytesOf(pairs_) + bytesOf(shear_) + bytesOf(rolling_) + bytesOf(pair_force_) +
-       bytesOf(pair_lever_) + bytesOf(pair_rolling_moment_) + bytesOf(pair_fn_) +
-       bytesOf(pair_overlap_) + bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
+  b += bytesOf(pairs_) + bytesOf(shear_) + bytesOf(rolling_) + bytesOf(pair_result_) +
+       bytesOf(pair_rolling_moment_) + bytesOf(pair_fn_) + bytesOf(pair_overlap_) +
+       bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
   b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_overlap_) +
        bytesOf(wall_particle_force_) + bytesOf(wall_near_offset_) + bytesOf(wall_near_) +
        bytesOf(walls_built_at_);

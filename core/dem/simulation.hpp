@@ -157,8 +157,11 @@ class Simulation {
   };
   void setUpParticles();  // masses, skin, damping, features and zeroed work arrays
   void buildNeighbourList();
-  // wall_near_* from the positions now: walls with a gap below `reach` (m).
-  void buildWallList(double reach);
+  // wall_near_* and the wall entries from the positions now: walls with a gap below
+  // `reach` (m) or an open contact, springs carried over from the old entries (or, when
+  // given, from per-slot arrays of n * walls, slot i * walls + w: a checkpoint's).
+  void buildWallList(double reach, const std::vector<Vec3>* slot_shear = nullptr,
+                     const std::vector<Vec3>* slot_rolling = nullptr);
   void deriveListArrays();  // per-pair masses, damping and incidence lists from pairs_
   void computeForces();
   template <bool Friction, bool Damping, bool Rolling, bool Gravity>
@@ -179,7 +182,7 @@ class Simulation {
   std::vector<int> wall_contacts_;       // particles touching each wall
   std::vector<double> wall_damping_;     // summed dashpot coefficients of its contacts (N s/m)
   std::vector<double> wall_normal_sum_;  // summed normal forces of its contacts (N)
-  struct WallTotals {  // one chunk of particles' share of a wall's sums
+  struct WallTotals {                    // one chunk of particles' share of a wall's sums
     Vec3 force = Vec3::Zero();
     double normal = 0.0, damping = 0.0;
     int contacts = 0;
@@ -188,10 +191,13 @@ class Simulation {
 
   // Verlet list, its tangential histories and per-pair results.
   std::vector<Pair> pairs_;
-  std::vector<Vec3> shear_;                // tangential spring per pair (m)
-  std::vector<Vec3> rolling_;              // rolling spring per pair (m)
-  std::vector<Vec3> pair_force_;           // force on i (N)
-  std::vector<Vec3> pair_lever_;           // n x tangential force (N); torques -r (n x t)
+  std::vector<Vec3> shear_;     // tangential spring per pair (m)
+  std::vector<Vec3> rolling_;   // rolling spring per pair (m)
+  struct PairResult {           // what the particle loop gathers, side by side (one memory read)
+    Vec3 force = Vec3::Zero();  // on i (N)
+    Vec3 lever = Vec3::Zero();  // n x tangential force (N); torques -r (n x t)
+  };
+  std::vector<PairResult> pair_result_;
   std::vector<Vec3> pair_rolling_moment_;  // on i (N m), only when rolling is on
   std::vector<double> pair_fn_, pair_overlap_;
   std::vector<double> pair_m_eff_, pair_gn_;  // effective mass (kg) and normal damping (1/s)
@@ -203,7 +209,7 @@ class Simulation {
   std::vector<std::int32_t> wall_near_offset_;
   std::vector<std::uint8_t> wall_near_;
   std::vector<Vec3> walls_built_at_;  // wall points at the last list build (m)
-  // Wall contacts: per particle and wall.
+  // Wall contacts: one entry per listed (particle, wall), index e of wall_near_.
   std::vector<Vec3> wall_shear_, wall_rolling_;
   std::vector<double> wall_fn_, wall_overlap_;
   std::vector<Vec3> wall_particle_force_;

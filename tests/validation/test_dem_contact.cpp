@@ -422,8 +422,8 @@ class TestDemContact : public QObject {
     const Simulation bare(ps, {}, s);
     const Simulation walled(ps, {Wall{Vec3(0, 0, -1e-3), Vec3::UnitZ(), Vec3::Zero(), {}}}, s);
     QVERIFY(bare.memoryBytes() >= 100 * (3 * sizeof(Vec3) + 2 * sizeof(double)));
-    // One wall adds its per-particle contact slots: two springs, the force, the normal
-    // force and the overlap.
+    // A wall every particle touches adds a contact entry per particle: two springs, the
+    // force, the normal force and the overlap.
     QVERIFY(walled.memoryBytes() - bare.memoryBytes() >=
             100 * (3 * sizeof(Vec3) + 2 * sizeof(double)));
   }
