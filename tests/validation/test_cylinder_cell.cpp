@@ -14,23 +14,14 @@
 #include "gsd/gsd_report.hpp"
 #include "oedometer/compaction.hpp"
 #include "packing/sequential_packing.hpp"
+#include "validation/analytic_setup.hpp"
 
 using namespace soilfabric;
 using namespace soilfabric::dem;
 
+using namespace soilfabric::test;
+
 namespace {
-
-constexpr double kDensity = 2650.0;  // kg/m^3
-
-double mass(double r) { return kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r; }
-
-SimulationSettings frictionless(double kn, double dt) {
-  SimulationSettings s;
-  s.particle = {kn, 0.0, 0.0, 0.0, 0.0, std::nullopt, true};
-  s.wall = s.particle;
-  s.dt = dt;
-  return s;
-}
 
 Wall cylinderWall(double radius) {
   return Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), std::nullopt, radius};

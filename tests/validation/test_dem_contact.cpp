@@ -10,28 +10,19 @@
 
 #include "dem/rolling_resistance.hpp"
 #include "dem/simulation.hpp"
+#include "validation/analytic_setup.hpp"
 
 using namespace soilfabric;
 using namespace soilfabric::dem;
 
-namespace {
+using namespace soilfabric::test;
 
-constexpr double kDensity = 2650.0;
+namespace {
 
 ParticleSet spheres(const std::vector<std::pair<Vec3, double>>& centres_radii) {
   ParticleSet ps;
   for (const auto& [x, r] : centres_radii) ps.add(x, r, kDensity, -1);
   return ps;
-}
-
-double mass(double r) { return kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r; }
-
-SimulationSettings frictionless(double kn, double dt) {
-  SimulationSettings s;
-  s.particle = {kn, 0.0, 0.0, 0.0, 0.0, std::nullopt, true};
-  s.wall = s.particle;
-  s.dt = dt;
-  return s;
 }
 
 // Runs a two-body collision until the bodies separate; returns the contact duration.
