@@ -39,17 +39,30 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   };
 
   QFormLayout* specimen = group(tr("Specimen"));
+  shape_ = new QComboBox(this);
+  shape_->setObjectName("specimen.container");
+  shape_->addItems({"box", "cylinder"});
+  shape_->setToolTip(tr("Container and oedometer cell: a box, or an upright cylinder"));
+  specimen->addRow(tr("container"), shape_);
   box_x_ = new QLineEdit(this);
   box_y_ = new QLineEdit(this);
   box_z_ = new QLineEdit(this);
+  box_x_->setObjectName("container.x");
+  box_y_->setObjectName("container.y");
+  box_z_->setObjectName("container.z");
   auto* box_row = new QHBoxLayout;
   for (QLineEdit* e : {box_x_, box_y_, box_z_}) {
-    e->setToolTip(tr("Box container edge lengths (specimen.container.box), mm, each > 0"));
     box_row->addWidget(e);
     connect(e, &QLineEdit::editingFinished, this, &ScenePanel::edited);
   }
   box_row->addWidget(new QLabel("mm", this));
-  specimen->addRow(tr("box x, y, z"), box_row);
+  size_label_ = new QLabel(this);
+  specimen->addRow(size_label_, box_row);
+  connect(shape_, &QComboBox::currentIndexChanged, this, [this] {
+    showShape();
+    emit edited();
+  });
+  showShape();
   addNumber(specimen, "specimen.porosity", tr("porosity"), "-", 1.0,
             tr("Target porosity n of the specimen, 0 < n < 1"),
             [](Scene& s) { return &s.specimen.porosity; });
@@ -232,8 +245,11 @@ void ScenePanel::setScene(const Scene& scene) {
   box_x_->setText(shown(e.x() * 1e3));
   box_y_->setText(shown(e.y() * 1e3));
   box_z_->setText(shown(e.z() * 1e3));
-  const bool box = scene.specimen.container.shape() == Container::Shape::Box;
-  for (QLineEdit* edit : {box_x_, box_y_, box_z_}) edit->setEnabled(box);
+  {
+    const QSignalBlocker block(shape_);
+    shape_->setCurrentIndex(scene.specimen.container.shape() == Container::Shape::Box ? 0 : 1);
+  }
+  showShape();
   arrangement_->setCurrentIndex(scene.specimen.arrangement == Arrangement::LayerWise ? 0 : 1);
   fill_->setCurrentIndex(scene.specimen.fill == PackingFill::Complete ? 0 : 1);
   mode_->setCurrentIndex(base_.oedometer->mode == PistonMode::Stress ? 0 : 1);
@@ -253,13 +269,28 @@ void ScenePanel::setScene(const Scene& scene) {
   stages_->setText(stages.join(", "));
 }
 
+void ScenePanel::showShape() {
+  const bool box = shape_->currentIndex() == 0;
+  size_label_->setText(box ? tr("box x, y, z") : tr("diameter, height"));
+  box_y_->setVisible(box);
+  box_x_->setToolTip(box ? tr("Box edge along x (specimen.container.box), mm, > 0")
+                         : tr("Cylinder diameter (specimen.container.cylinder.diameter), mm, > 0"));
+  box_y_->setToolTip(tr("Box edge along y (specimen.container.box), mm, > 0"));
+  box_z_->setToolTip(box ? tr("Box edge along z, the loading axis (specimen.container.box), mm, > 0")
+                         : tr("Cylinder height (specimen.container.cylinder.height), mm, > 0"));
+}
+
 Scene ScenePanel::scene() const {
   Scene s = base_;
-  if (s.specimen.container.shape() == Container::Shape::Box) {
+  if (shape_->currentIndex() == 0) {
     s.specimen.container =
         Container::box(Vec3(parseNumber(box_x_, "specimen.container.box") * 1e-3,
                             parseNumber(box_y_, "specimen.container.box") * 1e-3,
                             parseNumber(box_z_, "specimen.container.box") * 1e-3));
+  } else {
+    s.specimen.container =
+        Container::cylinder(parseNumber(box_x_, "specimen.container.cylinder.diameter") * 1e-3,
+                            parseNumber(box_z_, "specimen.container.cylinder.height") * 1e-3);
   }
   s.specimen.arrangement =
       arrangement_->currentIndex() == 0 ? Arrangement::LayerWise : Arrangement::Discrete;

@@ -17,6 +17,7 @@ class QCheckBox;
 class QComboBox;
 class QLineEdit;
 class QFormLayout;
+class QLabel;
 class QSpinBox;
 
 namespace soilfabric::ui {
@@ -70,6 +71,10 @@ class ScenePanel : public QWidget {
 
   Scene base_;
   std::vector<NumberField> numbers_;
+  void showShape();  // the size fields and their label for the chosen container shape
+  QComboBox* shape_ = nullptr;  // box or cylinder
+  QLabel* size_label_ = nullptr;
+  // Box: x, y, z edges; cylinder: diameter (x) and height (z), y hidden. mm.
   QLineEdit *box_x_ = nullptr, *box_y_ = nullptr, *box_z_ = nullptr;
   QComboBox *arrangement_ = nullptr, *fill_ = nullptr, *mode_ = nullptr;
   QSpinBox *seed_ = nullptr, *min_contacts_ = nullptr;

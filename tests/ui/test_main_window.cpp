@@ -156,6 +156,43 @@ class TestMainWindow : public QObject {
     }
   }
 
+  void containerShapeIsEditable() {
+    // Box to cylinder and back: diameter and height in mm, the y edge hidden for a
+    // cylinder; a cylinder scene opens as one; an impossible diameter is refused by name.
+    MainWindow w;
+    ui::ScenePanel* panel = w.scenePanel();
+    auto* shape = panel->findChild<QComboBox*>("specimen.container");
+    auto* x = panel->findChild<QLineEdit*>("container.x");
+    auto* y = panel->findChild<QLineEdit*>("container.y");
+    auto* z = panel->findChild<QLineEdit*>("container.z");
+    QVERIFY(shape && x && y && z);
+    shape->setCurrentIndex(1);
+    x->setText("16");
+    z->setText("15");
+    const Container c = w.editedScene().specimen.container;
+    QCOMPARE(c.shape(), Container::Shape::Cylinder);
+    QCOMPARE(c.extent().x(), 0.016);
+    QCOMPARE(c.extent().z(), 0.015);
+    QVERIFY(y->isHidden());
+    x->setText("-1");
+    try {
+      w.editedScene();
+      QFAIL("accepted a diameter of -1 mm");
+    } catch (const InputError& e) {
+      QVERIFY2(QString(e.what()).contains("cylinder"), e.what());
+    }
+    shape->setCurrentIndex(0);
+    x->setText("12");
+    y->setText("13");
+    z->setText("14");
+    QVERIFY(w.editedScene().specimen.container.extent().isApprox(Vec3(0.012, 0.013, 0.014)));
+    QString error;
+    QVERIFY2(w.openScene(SOILFABRIC_SOURCE_DIR "/resources/scenes/cylinder.json", &error),
+             qPrintable(error));
+    QCOMPARE(shape->currentIndex(), 1);
+    QCOMPARE(w.editedScene().specimen.container.shape(), Container::Shape::Cylinder);
+  }
+
   void runsASmallSceneThroughAllStages() {
     MainWindow w;
     w.show();
