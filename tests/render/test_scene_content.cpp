@@ -142,7 +142,8 @@ class TestSceneContent : public QObject {
 
   void cylinderWallIsFacetsAroundItsAxis() {
     // A cylinder cell (curved side, base, top): the side is 48 facets on its radius over
-    // the base-to-top height, the base spans the cylinder, chains end on the curved wall.
+    // the base-to-top height, the base a disc of 48 wedges out to the radius, chains end
+    // on the curved wall.
     auto frame = std::make_shared<Frame>(*test::syntheticFrame());
     const double radius = 0.008;
     WallState side;
@@ -150,16 +151,20 @@ class TestSceneContent : public QObject {
     WallState base = frame->walls[4], top = frame->walls[5];
     frame->walls = {side, base, top};
     const auto quads = wallQuads(*frame);
-    QCOMPARE(quads.size(), std::size_t(48 + 2));
+    QCOMPARE(quads.size(), std::size_t(3 * 48));
     for (std::size_t k = 0; k < 48; ++k) {
       for (const Vec3& c : quads[k].corners) {
         QVERIFY(std::abs(std::hypot(c.x(), c.y()) - radius) < 1e-12);
         QVERIFY(std::abs(std::abs(c.z()) - 0.005) < 1e-12);
       }
     }
-    for (const Vec3& c : quads[48].corners) {
-      QCOMPARE(std::abs(c.x()), radius);
-      QCOMPARE(c.z(), -0.005);
+    for (std::size_t k = 48; k < 96; ++k) {  // the base
+      for (const Vec3& c : quads[k].corners) {
+        QVERIFY(std::hypot(c.x(), c.y()) <= radius * (1 + 1e-12));
+        QCOMPARE(c.z(), -0.005);
+      }
+      QVERIFY(std::abs(std::hypot(quads[k].corners[1].x(), quads[k].corners[1].y()) - radius) <
+              1e-12);
     }
     const Bounds b = frameBounds(*frame);
     QVERIFY(std::abs(b.hi.x() - radius) < 1e-12);

@@ -283,6 +283,27 @@ void appendCylinderFacets(const WallState& w, const Bounds& cell, std::vector<Wa
   }
 }
 
+// A plane across a cylinder wall's axis (its base or top) as a disc of kCylinderFacets
+// wedges of the cylinder's radius, outlined along the rim only.
+void appendCapFacets(const WallState& plane, const WallState& cylinder,
+                     std::vector<WallQuad>& quads) {
+  constexpr int kCylinderFacets = 48;
+  const Vec3 axis = cylinder.normal.normalized();
+  const Vec3 a = axis.unitOrthogonal(), b = axis.cross(a);
+  const Vec3 centre = cylinder.point + axis * (plane.point - cylinder.point).dot(axis);
+  const auto rim = [&](int k) {
+    const double angle = 2.0 * std::numbers::pi * k / kCylinderFacets;
+    return Vec3(centre + cylinder.radius * (std::cos(angle) * a + std::sin(angle) * b));
+  };
+  for (int k = 0; k < kCylinderFacets; ++k) {
+    WallQuad q;
+    // A wedge: the centre, two rim points, and a point on the way back (no zero-length edge).
+    q.corners = {centre, rim(k), rim(k + 1), 0.5 * (rim(k + 1) + centre)};
+    q.outlined = {false, true, false, false};
+    quads.push_back(q);
+  }
+}
+
 }  // namespace
 
 std::vector<WallQuad> wallQuads(const Frame& frame) {
@@ -308,11 +329,18 @@ std::vector<WallQuad> wallQuads(const Frame& frame) {
       has_hi[axis] = true;
     }
   }
+  const WallState* cylinder = nullptr;
+  for (const WallState& w : frame.walls)
+    if (w.radius > 0.0 && cylinder == nullptr) cylinder = &w;
   std::vector<WallQuad> quads;
   for (const WallState& w : frame.walls) {
     const int axis = alignedAxis(w.normal);
     if (w.radius > 0.0) {
       appendCylinderFacets(w, cell, quads);
+      continue;
+    }
+    if (cylinder != nullptr && std::abs(std::abs(w.normal.dot(cylinder->normal)) - 1.0) < 1e-9) {
+      appendCapFacets(w, *cylinder, quads);  // the cylinder's base or top: a disc
       continue;
     }
     WallQuad q;

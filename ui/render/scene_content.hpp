@@ -98,7 +98,8 @@ struct WallQuad {
 /// The walls of `frame` as rectangles. Axis-aligned walls span the cell the opposing walls
 /// bound (the particles' extent where a side has no wall); others a square of the
 /// particles' diagonal around the point nearest the particles' centre. A cylinder wall
-/// is 48 facets around its axis over the cell's extent along it.
+/// is 48 facets around its axis over the cell's extent along it, and the planes across
+/// its axis (base and top) are discs of 48 wedges.
 std::vector<WallQuad> wallQuads(const Frame& frame);
 
 }  // namespace soilfabric::render
