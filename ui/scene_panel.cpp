@@ -276,8 +276,9 @@ void ScenePanel::showShape() {
   box_x_->setToolTip(box ? tr("Box edge along x (specimen.container.box), mm, > 0")
                          : tr("Cylinder diameter (specimen.container.cylinder.diameter), mm, > 0"));
   box_y_->setToolTip(tr("Box edge along y (specimen.container.box), mm, > 0"));
-  box_z_->setToolTip(box ? tr("Box edge along z, the loading axis (specimen.container.box), mm, > 0")
-                         : tr("Cylinder height (specimen.container.cylinder.height), mm, > 0"));
+  box_z_->setToolTip(
+      box ? tr("Box edge along z, the loading axis (specimen.container.box), mm, > 0")
+          : tr("Cylinder height (specimen.container.cylinder.height), mm, > 0"));
 }
 
 Scene ScenePanel::scene() const {

@@ -71,7 +71,7 @@ class ScenePanel : public QWidget {
 
   Scene base_;
   std::vector<NumberField> numbers_;
-  void showShape();  // the size fields and their label for the chosen container shape
+  void showShape();             // the size fields and their label for the chosen container shape
   QComboBox* shape_ = nullptr;  // box or cylinder
   QLabel* size_label_ = nullptr;
   // Box: x, y, z edges; cylinder: diameter (x) and height (z), y hidden. mm.
