@@ -10,6 +10,7 @@
 #include "common/number_format.hpp"
 #include "common/version.hpp"
 #include "dem/contact_parameters.hpp"
+#include "dem/container_walls.hpp"
 #include "dem/simulation.hpp"
 #include "dem/time_step.hpp"
 #include "io/atomic_file.hpp"
@@ -50,7 +51,7 @@ double typicalPairMass(const ParticleSet& p) {
 struct DeckInputs {
   const ParticleSet& particles;
   const Scene& scene;
-  oedometer::CellBounds cell;
+  dem::CellBounds cell;
   double dt = 0.0;
   std::int64_t steps = 0;
   std::int64_t output_every = 1;
@@ -333,7 +334,7 @@ LammpsExport exportLammps(const ResultFile& specimen, const Scene& scene, const 
                             "must be a box to export: the deck's cell is six wall/gran planes "
                             "(cylinder cells run in SoilFabric itself)");
   }
-  DeckInputs in{p, scene, oedometer::cellBounds(p, scene.specimen.container)};
+  DeckInputs in{p, scene, dem::cellBounds(p, scene.specimen.container)};
   const dem::TimeStepChoice step = dem::chooseTimeStep(p, scene.time, dem::stiffest(scene.contact));
   const dem::RunLength length = dem::runLength(scene.time, step.dt);
   in.dt = step.dt;

@@ -30,7 +30,7 @@ constexpr auto kProgressInterval = std::chrono::milliseconds(50);
 class Cell {
  public:
   Cell(const ParticleSet& specimen, const Container& container)
-      : bounds_(cellBounds(specimen, container)) {
+      : bounds_(dem::cellBounds(specimen, container)) {
     for (std::size_t i = 0; i < specimen.size(); ++i) {
       solid_volume_ += 4.0 / 3.0 * std::numbers::pi * std::pow(specimen.radius[i], 3);
     }
@@ -38,16 +38,10 @@ class Cell {
     wall_count_ = walls().size();
   }
 
-  std::vector<dem::Wall> walls() const {
-    return cylinder() ? dem::cylinderWalls(bounds_.radius, bounds_.lo.z(), bounds_.hi.z())
-                      : dem::boxWalls(bounds_.lo, bounds_.hi);
-  }
+  std::vector<dem::Wall> walls() const { return dem::cellWalls(bounds_); }
   std::size_t base() const { return dem::baseWallIndex(wall_count_); }
   std::size_t piston() const { return dem::topWallIndex(wall_count_); }
-  double pistonArea() const {
-    if (cylinder()) return std::numbers::pi * bounds_.radius * bounds_.radius;
-    return (bounds_.hi.x() - bounds_.lo.x()) * (bounds_.hi.y() - bounds_.lo.y());
-  }
+  double pistonArea() const { return bounds_.area(); }
   double height(const dem::Simulation& sim) const {
     return sim.walls()[piston()].point.z() - sim.walls()[base()].point.z();
   }
@@ -75,7 +69,7 @@ class Cell {
 
  private:
   bool cylinder() const { return bounds_.radius > 0.0; }
-  CellBounds bounds_;
+  dem::CellBounds bounds_;
   std::size_t wall_count_ = 0;
   double height0_ = 0.0;
   double solid_volume_ = 0.0;
@@ -125,27 +119,6 @@ void checkBelongs(const CompactionCheckpoint& from, const ParticleSet& specimen)
 }
 
 }  // namespace
-
-CellBounds cellBounds(const ParticleSet& specimen, const Container& container) {
-  const bool cylinder = container.shape() == Container::Shape::Cylinder;
-  CellBounds b{-0.5 * container.extent(), 0.5 * container.extent(),
-               cylinder ? 0.5 * container.extent().x() : 0.0};
-  double top = -std::numeric_limits<double>::max();
-  for (std::size_t i = 0; i < specimen.size(); ++i) {
-    const Vec3& x = specimen.position[i];
-    const double r = specimen.radius[i];
-    b.lo = b.lo.cwiseMin(x - Vec3::Constant(r));
-    b.hi = b.hi.cwiseMax(x + Vec3::Constant(r));
-    if (cylinder) b.radius = std::max(b.radius, std::hypot(x.x(), x.y()) + r);
-    top = std::max(top, x.z() + r);
-  }
-  b.hi.z() = top;
-  if (cylinder) {
-    b.lo.x() = b.lo.y() = -b.radius;
-    b.hi.x() = b.hi.y() = b.radius;
-  }
-  return b;
-}
 
 const char* compactionEndName(CompactionEnd end) {
   switch (end) {

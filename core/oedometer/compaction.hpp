@@ -33,17 +33,6 @@ inline constexpr std::size_t kPistonWall = 5;  ///< Piston of a box cell.
 inline constexpr std::int64_t kSettlingCheckEvery = 200;
 inline constexpr int kSettledChecks = 5;
 
-/// The rigid cell of a specimen (m): the container's walls, moved out where a grain pokes
-/// through (the packing allows a small tolerance), the piston (hi.z) on the highest grain.
-/// A box cell spans lo to hi; a cylinder cell (radius > 0) is upright about the z axis,
-/// from lo.z to hi.z, with lo, hi = -+radius in x and y.
-struct CellBounds {
-  Vec3 lo = Vec3::Zero();
-  Vec3 hi = Vec3::Zero();
-  double radius = 0.0;  ///< 0: a box; > 0: the cylinder's inner radius (m).
-};
-CellBounds cellBounds(const ParticleSet& specimen, const Container& container);
-
 /// Why a compaction ended.
 enum class CompactionEnd {
   Settled,    ///< Last stage's stress held within tolerance, kinetic energy below the limit.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "dem/container_walls.hpp"
 #include "dem/simulation.hpp"
@@ -86,29 +85,19 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   if (out.height_before <= target) return out;
   out.applied = true;
 
-  // The side walls: the container's, moved out where a grain pokes through.
-  const bool cylinder = container.shape() == Container::Shape::Cylinder;
-  Vec3 lo = -0.5 * container.extent(), hi = 0.5 * container.extent();
-  double radius = 0.5 * container.extent().x();
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const Vec3& x = ps.position[i];
-    const Vec3 r = Vec3::Constant(ps.radius[i]);
-    lo = lo.cwiseMin(x - r);
-    hi = hi.cwiseMax(x + r);
-    radius = std::max(radius, std::hypot(x.x(), x.y()) + ps.radius[i]);
-  }
-  lo.z() = bottom;
-  hi.z() = top;
-  const double area =
-      cylinder ? std::numbers::pi * radius * radius : (hi.x() - lo.x()) * (hi.y() - lo.y());
+  // The side walls: the container's, moved out where a grain pokes through; the base
+  // under the column's lowest grain, the top on its highest.
+  dem::CellBounds cell = dem::cellBounds(ps, container);
+  cell.lo.z() = bottom;
+  const bool cylinder = cell.radius > 0.0;
+  const double area = cell.area();
   const double goal = bottom + target;  // where the top wall is to end
 
   const Relaxation law = relaxationFor(ps);
   ParticleSet start = ps;
   std::fill(start.velocity.begin(), start.velocity.end(), Vec3::Zero());
   std::fill(start.angular_velocity.begin(), start.angular_velocity.end(), Vec3::Zero());
-  std::vector<dem::Wall> walls =
-      cylinder ? dem::cylinderWalls(radius, bottom, top) : dem::boxWalls(lo, hi);
+  std::vector<dem::Wall> walls = dem::cellWalls(cell);
   const std::size_t kTop = dem::topWallIndex(walls.size());
   dem::Simulation sim(start, std::move(walls), settingsFor(law));
 
@@ -178,13 +167,13 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
     p.z() = std::clamp(p.z() + shift, bottom + shift + r, wall_top + shift - r);
     if (cylinder) {
       const double rho = std::hypot(p.x(), p.y());
-      if (rho + r > radius) {
-        p.x() *= (radius - r) / rho;
-        p.y() *= (radius - r) / rho;
+      if (rho + r > cell.radius) {
+        p.x() *= (cell.radius - r) / rho;
+        p.y() *= (cell.radius - r) / rho;
       }
     } else {
-      p.x() = std::clamp(p.x(), lo.x() + r, hi.x() - r);
-      p.y() = std::clamp(p.y(), lo.y() + r, hi.y() - r);
+      p.x() = std::clamp(p.x(), cell.lo.x() + r, cell.hi.x() - r);
+      p.y() = std::clamp(p.y(), cell.lo.y() + r, cell.hi.y() - r);
     }
   }
   out.height_after = wall_top - bottom;
