@@ -28,6 +28,7 @@ add_library(soilfabric_core STATIC
   dem/scene_settings.cpp
   dem/container_walls.cpp
   dem/simulation.cpp
+  dem/simulation_lists.cpp
   dem/simulation_frame.cpp
   dem/time_step.cpp
   geometry/container.cpp

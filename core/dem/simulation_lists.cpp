@@ -1,0 +1,213 @@
+// The Simulation's neighbour bookkeeping: particles ordered by cell, the Verlet list of
+// pairs with their carried springs, the per-particle wall lists, and when to rebuild them.
+#include <algorithm>
+#include <array>
+
+#include "common/error.hpp"
+#include "dem/simulation.hpp"
+#include "dem/simulation_detail.hpp"
+#include "dem/wall_contact.hpp"
+#include "packing/sphere_grid.hpp"
+
+namespace soilfabric::dem {
+
+using detail::chunkCount;
+using detail::kChunk;
+using detail::kParallelFrom;
+using detail::kSpringsCarried;
+
+// Neighbours in space become neighbours in memory: particles sorted by the cell (one
+// largest diameter wide) they start in, z slowest. Ids are kept in id_of_.
+void Simulation::orderByCell() {
+  const std::size_t n = p_.size();
+  id_of_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) id_of_[i] = static_cast<std::int32_t>(i);
+  if (n < 2) return;
+  Vec3 lo = p_.position[0];
+  for (const Vec3& x : p_.position) lo = lo.cwiseMin(x);
+  const double cell = 2.0 * *std::max_element(p_.radius.begin(), p_.radius.end());
+  std::vector<std::array<std::int64_t, 3>> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 c = (p_.position[i] - lo) / cell;
+    key[i] = {static_cast<std::int64_t>(c.z()), static_cast<std::int64_t>(c.y()),
+              static_cast<std::int64_t>(c.x())};
+  }
+  std::stable_sort(id_of_.begin(), id_of_.end(), [&](std::int32_t a, std::int32_t b) {
+    return key[static_cast<std::size_t>(a)] < key[static_cast<std::size_t>(b)];
+  });
+  const auto permute = [&](auto& values) {
+    auto copy = values;
+    for (std::size_t i = 0; i < n; ++i) values[i] = copy[static_cast<std::size_t>(id_of_[i])];
+  };
+  permute(p_.position);
+  permute(p_.velocity);
+  permute(p_.angular_velocity);
+  permute(p_.radius);
+  permute(p_.density);
+  permute(p_.interval);
+  permute(p_.fabric);
+  permute(p_.fixed);
+}
+
+void Simulation::buildNeighbourList() {
+  const std::size_t n = p_.size();
+  std::vector<Pair> pairs;
+  if (n > 1) {
+    Vec3 lo = p_.position[0], hi = p_.position[0];
+    for (const Vec3& x : p_.position) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    const auto [r_min, r_max] = std::minmax_element(p_.radius.begin(), p_.radius.end());
+    // A few cells per particle at most: the list is rebuilt often, and a scattered set
+    // (particles flying off) must not allocate a huge grid each time.
+    SphereGrid grid(lo, hi, *r_min, *r_max, 4.0 * static_cast<double>(n) + 1024.0);
+    for (std::size_t i = 0; i < n; ++i)
+      grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
+    // Chunks of particles searched in parallel, each chunk's pairs sorted: the chunks
+    // hold increasing i, so their concatenation is the sorted list.
+    const std::size_t chunks = chunkCount(n);
+    std::vector<std::vector<Pair>> found(chunks);
+#pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
+    for (std::size_t c = 0; c < chunks; ++c) {
+      std::vector<Pair>& out = found[c];
+      for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
+        grid.forEachNear(p_.position[i], p_.radius[i] + skin_, [&](std::int32_t j) {
+          if (static_cast<std::size_t>(j) <= i) return true;
+          const double reach = p_.radius[i] + p_.radius[static_cast<std::size_t>(j)] + skin_;
+          if ((p_.position[static_cast<std::size_t>(j)] - p_.position[i]).squaredNorm() <
+              reach * reach) {
+            out.push_back({static_cast<std::int32_t>(i), j});
+          }
+          return true;
+        });
+      }
+      std::sort(out.begin(), out.end(),
+                [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+    }
+    std::size_t total = 0;
+    for (const std::vector<Pair>& f : found) total += f.size();
+    pairs.reserve(total);
+    for (const std::vector<Pair>& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
+  }
+  // Carry tangential springs over from the old list (both sorted: one merge).
+  std::vector<Vec3> shear(pairs.size(), Vec3::Zero()), rolling(pairs.size(), Vec3::Zero());
+  std::size_t old = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    while (old < pairs_.size() && (pairs_[old].i < pairs[k].i ||
+                                   (pairs_[old].i == pairs[k].i && pairs_[old].j < pairs[k].j)))
+      ++old;
+    if (old < pairs_.size() && pairs_[old].i == pairs[k].i && pairs_[old].j == pairs[k].j) {
+      shear[k] = shear_[old];
+      rolling[k] = rolling_[old];
+    }
+  }
+  pairs_ = std::move(pairs);
+  shear_ = std::move(shear);
+  rolling_ = std::move(rolling);
+  built_at_ = p_.position;
+  deriveListArrays();
+  buildWallList(skin_);
+}
+
+void Simulation::buildWallList(double reach, const std::vector<Vec3>* slot_shear,
+                               const std::vector<Vec3>* slot_rolling) {
+  const std::size_t n = p_.size(), walls = walls_.size();
+  if (walls > 255) throw InputError::field("walls", std::to_string(walls), "at most 255 walls");
+  std::vector<std::int32_t> offset(n + 1, 0);
+  std::vector<std::uint8_t> near;
+  std::vector<Vec3> shear, rolling, force;
+  std::vector<double> fn, overlap;
+  for (std::size_t i = 0; i < n; ++i) {
+    // The particle's old entries, in wall order like the new ones: one merge.
+    auto old = static_cast<std::size_t>(wall_near_offset_[i]);
+    const auto old_end = static_cast<std::size_t>(wall_near_offset_[i + 1]);
+    for (std::size_t w = 0; w < walls; ++w) {
+      while (old < old_end && wall_near_[old] < w) ++old;
+      const bool had = old < old_end && wall_near_[old] == w;
+      const std::size_t slot = i * walls + w;
+      const Vec3 s = had ? wall_shear_[old] : slot_shear ? (*slot_shear)[slot] : Vec3::Zero();
+      const Vec3 r = had ? wall_rolling_[old] : slot_rolling ? (*slot_rolling)[slot] : Vec3::Zero();
+      const double o = had ? wall_overlap_[old] : 0.0;
+      // A gap below the reach, or a contact still open (springs or overlap), keeps the
+      // wall in the particle's list.
+      if (wallGap(walls_[w], p_.position[i], p_.radius[i]) < reach || s != Vec3::Zero() ||
+          r != Vec3::Zero() || o != 0.0) {
+        near.push_back(static_cast<std::uint8_t>(w));
+        shear.push_back(s);
+        rolling.push_back(r);
+        overlap.push_back(o);
+        fn.push_back(had ? wall_fn_[old] : 0.0);
+        force.push_back(had ? wall_particle_force_[old] : Vec3::Zero());
+      }
+    }
+    offset[i + 1] = static_cast<std::int32_t>(near.size());
+  }
+  wall_near_offset_ = std::move(offset);
+  wall_near_ = std::move(near);
+  wall_shear_ = std::move(shear);
+  wall_rolling_ = std::move(rolling);
+  wall_fn_ = std::move(fn);
+  wall_overlap_ = std::move(overlap);
+  wall_particle_force_ = std::move(force);
+  walls_built_at_.resize(walls);
+  for (std::size_t w = 0; w < walls; ++w) walls_built_at_[w] = walls_[w].point;
+}
+
+void Simulation::deriveListArrays() {
+  const std::size_t n = p_.size();
+  const std::size_t m = pairs_.size();
+  pair_result_.assign(m, PairResult{});
+  pair_rolling_moment_.assign(features_.rolling ? m : 0, Vec3::Zero());
+  pair_fn_.assign(m, 0.0);
+  // A pair whose springs came over from the old list (or a checkpoint) is marked with a
+  // negative overlap, so the force loop clears them if it finds the pair apart; every
+  // other pair at 0 has zero springs, and an apart pair costs no spring reads.
+  pair_overlap_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const bool springs = shear_[k] != Vec3::Zero() || rolling_[k] != Vec3::Zero();
+    pair_overlap_[k] = springs ? kSpringsCarried : 0.0;
+  }
+  // Damping depends on the pair's masses only: computed here, not at every step (the
+  // restitution conversion costs a log and two square roots).
+  pair_m_eff_.resize(m);
+  pair_gn_.resize(m);
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::size_t k = 0; k < m; ++k) {
+    const auto i = static_cast<std::size_t>(pairs_[k].i), j = static_cast<std::size_t>(pairs_[k].j);
+    pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
+    pair_gn_[k] = normalDamping(settings_.particle, pair_m_eff_[k]);
+  }
+  // Incidence lists: pair k appears for i as k and for j as ~k (bitwise not).
+  incidence_offset_.assign(n + 1, 0);
+  for (const Pair& pr : pairs_) {
+    ++incidence_offset_[static_cast<std::size_t>(pr.i) + 1];
+    ++incidence_offset_[static_cast<std::size_t>(pr.j) + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) incidence_offset_[i + 1] += incidence_offset_[i];
+  incidence_pair_.assign(2 * m, 0);
+  std::vector<std::int32_t> fill(incidence_offset_.begin(), incidence_offset_.end() - 1);
+  for (std::size_t k = 0; k < m; ++k) {
+    incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].i)]++)] =
+        static_cast<std::int32_t>(k);
+    incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].j)]++)] =
+        ~static_cast<std::int32_t>(k);
+  }
+}
+
+bool Simulation::needsRebuild() const {
+  const double limit = 0.25 * skin_ * skin_;  // half the skin, squared
+  // A wall that moved half the skin towards a particle may close a gap of the skin with
+  // it (the particle moving the other half).
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (wallShift(walls_[w], walls_built_at_[w]) > 0.5 * skin_) return true;
+  }
+  const std::size_t n = p_.size();
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n > kParallelFrom)
+  for (std::size_t i = 0; i < n; ++i)
+    worst = std::max(worst, (p_.position[i] - built_at_[i]).squaredNorm());
+  return worst > limit;
+}
+
+}  // namespace soilfabric::dem
