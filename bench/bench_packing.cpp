@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   options.arrangement =
       std::string(argv[3]) == "discrete" ? Arrangement::Discrete : Arrangement::LayerWise;
   options.fill = std::string(argv[4]) == "original" ? PackingFill::Original : PackingFill::Complete;
+  // The placement alone, as grown: the densification of a too-tall column is a DEM run,
+  // measured on its own (docs/benchmarks.md).
+  options.densify = false;
   const int runs = argc > 5 ? std::atoi(argv[5]) : 1;
 
   const GsdReport gsd = makeGsdReport(scene.gsd, scene.specimen);

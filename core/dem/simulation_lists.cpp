@@ -72,11 +72,11 @@ void Simulation::buildNeighbourList() {
     for (std::size_t c = 0; c < chunks; ++c) {
       std::vector<Pair>& out = found[c];
       for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
-        grid.forEachNear(p_.position[i], p_.radius[i] + skin_, [&](std::int32_t j) {
+        const Vec3& pi = p_.position[i];
+        grid.forEachNear(pi, p_.radius[i] + skin_, [&](std::int32_t j, const Vec3& pj, double rj) {
           if (static_cast<std::size_t>(j) <= i) return true;
-          const double reach = p_.radius[i] + p_.radius[static_cast<std::size_t>(j)] + skin_;
-          if ((p_.position[static_cast<std::size_t>(j)] - p_.position[i]).squaredNorm() <
-              reach * reach) {
+          const double reach = p_.radius[i] + rj + skin_;
+          if ((pj - pi).squaredNorm() < reach * reach) {
             out.push_back({static_cast<std::int32_t>(i), j});
           }
           return true;

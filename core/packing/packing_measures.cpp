@@ -32,10 +32,9 @@ void measurePairs(const ParticleSet& ps, const SphereGrid& grid, PackingMeasures
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const Vec3& p = ps.position[i];
     const double ri = ps.radius[i];
-    grid.forEachNear(p, ri, [&](std::int32_t j) {
+    grid.forEachNear(p, ri, [&](std::int32_t j, const Vec3& pj, double rj) {
       if (static_cast<std::size_t>(j) <= i) return true;
-      const double rj = ps.radius[static_cast<std::size_t>(j)];
-      const double gap = (ps.position[static_cast<std::size_t>(j)] - p).norm() - ri - rj;
+      const double gap = (pj - p).norm() - ri - rj;
       if (-gap > m.worst_overlap) {
         m.worst_overlap = -gap;
         m.worst_overlap_relative = -gap / std::min(ri, rj);
@@ -86,9 +85,8 @@ void measureProfile(const ParticleSet& ps, const SphereGrid& grid, const Contain
             (Vec3(ix + 0.5, iy + 0.5, iz + 0.5) / samples - Vec3::Constant(0.5)).cwiseProduct(size);
         if (container.distanceToWall(p) < 0.0) continue;
         bool inside_solid = false;
-        grid.forEachNear(p, 0.0, [&](std::int32_t j) {
-          const double r = ps.radius[static_cast<std::size_t>(j)];
-          inside_solid = (ps.position[static_cast<std::size_t>(j)] - p).squaredNorm() < r * r;
+        grid.forEachNear(p, 0.0, [&](std::int32_t, const Vec3& centre, double r) {
+          inside_solid = (centre - p).squaredNorm() < r * r;
           return !inside_solid;
         });
         const double u = normalisedDistance(container, p);

@@ -8,12 +8,12 @@
 #include <numbers>
 #include <queue>
 #include <random>
-#include <unordered_set>
 
 #include <Eigen/Geometry>
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "packing/face_set.hpp"
 #include "packing/packing_measures.hpp"
 #include "packing/specimen_fit.hpp"
 #include "packing/sphere_grid.hpp"
@@ -33,25 +33,6 @@ struct Face {
   std::array<std::int32_t, 3> v{};
   std::int32_t apex = kNone;
   double priority = 0.0;  // complete mode: normalised distance of the face from the centre
-};
-
-// A face by its three sphere ids, in either orientation.
-struct FaceKey {
-  std::array<std::int32_t, 3> v;
-  bool operator==(const FaceKey&) const = default;
-};
-
-FaceKey faceKey(std::array<std::int32_t, 3> v) {
-  std::sort(v.begin(), v.end());
-  return {v};
-}
-
-struct FaceKeyHash {
-  std::size_t operator()(const FaceKey& k) const {
-    std::uint64_t h = 0x9E3779B97F4A7C15ull;
-    for (std::int32_t x : k.v) h = (h ^ static_cast<std::uint32_t>(x)) * 0x100000001B3ull;
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
 };
 
 // Doubles from raw 64-bit draws, identical on every platform (std distributions are not).
@@ -140,6 +121,13 @@ class Packer {
     return kNone;
   }
 
+  int smallestRemaining() const {
+    for (int k = static_cast<int>(remaining_.size()) - 1; k >= 0; --k) {
+      if (remaining_[static_cast<std::size_t>(k)] > 0) return k;
+    }
+    return kNone;
+  }
+
   // --- geometry checks ---
   const Vec3& centre(std::int32_t id) const {
     return result_.particles.position[static_cast<std::size_t>(id)];
@@ -194,8 +182,8 @@ class Packer {
         c.walls_crossed += 2;
       }
     }
-    grid_.forEachNear(p, r, [&](std::int32_t id) {
-      if (overlaps(id, p, r)) {
+    grid_.forEachNear(p, r, [&](std::int32_t id, const Vec3& other, double other_radius) {
+      if (overlaps(other, other_radius, p, r)) {
         ++c.blockers;
         c.blocker = id;
         if (c.blockers > 1) return false;
@@ -207,9 +195,13 @@ class Packer {
 
   // Whether a sphere (p, r) overlaps placed sphere `id` beyond the tolerance.
   bool overlaps(std::int32_t id, const Vec3& p, double r) const {
-    const double reach = r + radius(id);
-    const double allowed = options_.overlap_tolerance * std::min(r, radius(id));
-    return (centre(id) - p).squaredNorm() < (reach - allowed) * (reach - allowed);
+    return overlaps(centre(id), radius(id), p, r);
+  }
+  // Whether spheres (c, rc) and (p, r) overlap beyond the tolerance.
+  bool overlaps(const Vec3& c, double rc, const Vec3& p, double r) const {
+    const double reach = r + rc;
+    const double allowed = options_.overlap_tolerance * std::min(r, rc);
+    return (c - p).squaredNorm() < (reach - allowed) * (reach - allowed);
   }
 
   // The centre of a sphere of radius r on `face`, on the side away from its apex.
@@ -266,7 +258,7 @@ class Packer {
 
   // A sphere placed on base face (a, b, c): that face closes, three new ones open.
   void openFacesAround(std::int32_t n, const std::array<std::int32_t, 3>& base) {
-    closed_.insert(faceKey(base));
+    closed_.insert(base);
     const auto [a, b, c] = base;
     addFace({a, b, n}, c);
     addFace({b, c, n}, a);
@@ -362,34 +354,40 @@ class Packer {
   bool tryNextToObstacle(const Face& f, std::int32_t blocker, int k, const Vec3& first_try) {
     const double r = radius_[static_cast<std::size_t>(k)];
     const std::array<std::array<int, 3>, 3> pairs = {{{0, 1, 2}, {1, 2, 0}, {0, 2, 1}}};
-    bool found = false;
-    Vec3 best = Vec3::Zero();
-    std::array<std::int32_t, 3> best_base{};
-    double best_distance = 0.0;
+    struct Option {
+      Vec3 centre;
+      std::array<std::int32_t, 3> base;
+      std::int32_t third;  // the face member the new sphere is not placed on
+      double distance;     // squared, from the first trial
+    };
+    std::array<Option, 6> options;
+    std::size_t count = 0;
     for (const auto& pr : pairs) {
       const std::array<std::int32_t, 3> base = {f.v[static_cast<std::size_t>(pr[0])],
                                                 f.v[static_cast<std::size_t>(pr[1])], blocker};
       if (isWall(base[0]) && isWall(base[1]) && isWall(base[2])) continue;
-      if (closed_.count(faceKey(base)) != 0) continue;  // that face is already interior
+      if (closed_.contains(base)) continue;  // that face is already interior
       std::array<Vec3, 2> solutions;
       if (tangentCentres({obstacle(base[0]), obstacle(base[1]), obstacle(base[2])}, r, solutions) ==
           0)
         continue;
-      const std::int32_t third = f.v[static_cast<std::size_t>(pr[2])];
-      for (const Vec3& p : solutions) {
-        const double distance = (p - first_try).squaredNorm();
-        if (found && distance >= best_distance) continue;
-        // The face's third member is the likeliest to be in the way: one distance first.
-        if (!isWall(third) && overlaps(third, p, r)) continue;
-        if (!check(p, r).ok()) continue;
-        found = true;
-        best = p;
-        best_distance = distance;
-        best_base = base;
-      }
+      for (const Vec3& p : solutions)
+        options[count++] = {p, base, f.v[static_cast<std::size_t>(pr[2])],
+                            (p - first_try).squaredNorm()};
     }
-    if (!found) return false;
-    openFacesAround(place(best, k), best_base);
+    // Nearest first (ties in the order found): the first free one is the choice, and the
+    // farther ones need no grid query.
+    std::stable_sort(options.begin(), options.begin() + static_cast<std::ptrdiff_t>(count),
+                     [](const Option& a, const Option& b) { return a.distance < b.distance; });
+    const Option* chosen = nullptr;
+    for (std::size_t i = 0; i < count && chosen == nullptr; ++i) {
+      const Option& o = options[i];
+      // The face's third member is the likeliest to be in the way: one distance first.
+      if (!isWall(o.third) && overlaps(o.third, o.centre, r)) continue;
+      if (check(o.centre, r).ok()) chosen = &o;
+    }
+    if (chosen == nullptr) return false;
+    openFacesAround(place(chosen->centre, k), chosen->base);
     ++result_.placed_by_overlap_rule;
     return true;
   }
@@ -415,13 +413,19 @@ class Packer {
       if (c.blockers > 0) blocker = c.blocker;
     }
     if (isWall(f.v[0]) || isWall(f.v[1]) || isWall(f.v[2])) return false;
-    const Sphere gap = constriction({sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])});
+    const std::array<Sphere, 3> members = {sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])};
+    // The constriction grows with the sizes that slip through: none of them can if the
+    // smallest on offer does not (most faces), and then no plug fits.
+    const int finest = smallestRemaining();
+    if (finest == kNone || !passesThrough(members, radius_[static_cast<std::size_t>(finest)]))
+      return false;
+    const Sphere gap = constriction(members);
     for (int k = largestRemaining(); k != kNone; k = largestRemaining(k + 1)) {
       const double r = radius_[static_cast<std::size_t>(k)];
       if (r > gap.radius) continue;
       if (check(gap.centre, r).ok()) {
         place(gap.centre, k);  // a plug in the gap: it touches the face from inside, no new faces
-        closed_.insert(faceKey(f.v));
+        closed_.insert(f.v);
         ++result_.placed_in_constriction;
         return true;
       }
@@ -469,7 +473,7 @@ class Packer {
     while (!fifo_.empty() && !stop()) {
       const Face f = faces_[static_cast<std::size_t>(fifo_.front())];  // a copy, as faces_ grows
       fifo_.pop_front();
-      if (closed_.count(faceKey(f.v)) != 0) continue;
+      if (closed_.contains(f.v)) continue;
       bool smaller_may_fit = false;
       tryFace(f, smaller_may_fit);
     }
@@ -498,7 +502,7 @@ class Packer {
       const std::int32_t index = heap_.top().second;
       heap_.pop();
       const Face f = faces_[static_cast<std::size_t>(index)];  // a copy, as faces_ grows
-      if (closed_.count(faceKey(f.v)) != 0) continue;
+      if (closed_.contains(f.v)) continue;
       bool smaller_may_fit = false;
       if (!tryFace(f, smaller_may_fit) && smaller_may_fit) {
         waiting[static_cast<std::size_t>(offered)].push_back(index);
@@ -555,7 +559,7 @@ class Packer {
   double front_u_ = 0.0;  // outermost normalised distance of a placed centre
   std::vector<Wall> walls_;
   std::vector<Face> faces_;
-  std::unordered_set<FaceKey, FaceKeyHash> closed_;
+  FaceSet closed_;
   std::deque<std::int32_t> fifo_;
   std::priority_queue<std::pair<double, std::int32_t>, std::vector<std::pair<double, std::int32_t>>,
                       std::greater<>>

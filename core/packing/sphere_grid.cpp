@@ -39,7 +39,9 @@ void SphereGrid::insert(std::int32_t id, const Vec3& centre, double radius) {
     // Grow geometrically: ids usually arrive in order, one at a time.
     const std::size_t size = std::max(index + 1, 2 * next_.size());
     next_.resize(size, -1);
+    stored_.resize(size);
   }
+  stored_[index] = {centre, radius};
   Level& level = levels_[static_cast<std::size_t>(levelOf(radius))];
   if (radius > level.max_radius) level.max_radius = radius;  // only above the top radius
   const Vec3 p = centre - lo_;

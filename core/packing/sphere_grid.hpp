@@ -24,9 +24,10 @@ class SphereGrid {
   /// Stores sphere `id` (ids are dense, 0..N-1, given in any order).
   void insert(std::int32_t id, const Vec3& centre, double radius);
 
-  /// Calls `visit(id)` for every stored sphere whose centre may lie within
-  /// `radius + (its radius)` of `centre` (a superset of the overlapping ones). Stops early
-  /// when `visit` returns false; returns false then.
+  /// Calls `visit(id, its centre, its radius)` for every stored sphere whose centre may lie
+  /// within `radius + (its radius)` of `centre` (a superset of the overlapping ones), in an
+  /// order fixed by the insertions. Stops early when `visit` returns false; returns false
+  /// then.
   template <typename Visit>
   bool forEachNear(const Vec3& centre, double radius, Visit&& visit) const;
 
@@ -51,6 +52,12 @@ class SphereGrid {
   Vec3 lo_;
   double top_radius_ = 0.0;
   std::vector<Level> levels_;
+  // What a query reads of a sphere, side by side so that a visit costs one memory access.
+  struct Stored {
+    Vec3 centre;
+    double radius;
+  };
+  std::vector<Stored> stored_;      // by id
   std::vector<std::int32_t> next_;  // next sphere in the same cell
 };
 
@@ -72,7 +79,8 @@ bool SphereGrid::forEachNear(const Vec3& centre, double radius, Visit&& visit) c
         const std::size_t row = (static_cast<std::size_t>(z) * level.ny + y) * level.nx;
         for (int x = x0; x <= x1; ++x) {
           for (std::int32_t id = level.head[row + x]; id >= 0; id = next_[id]) {
-            if (!visit(id)) return false;
+            const Stored& s = stored_[static_cast<std::size_t>(id)];
+            if (!visit(id, s.centre, s.radius)) return false;
           }
         }
       }

@@ -74,6 +74,13 @@ Trilateration trilaterate(const std::array<Sphere, 3>& s, double r) {
   return t;
 }
 
+bool passesThrough(const std::array<Sphere, 3>& s, double r) {
+  const FaceFrame f = faceFrame(s);
+  if (!f.valid) return false;
+  // The constriction's own test, so the two always agree.
+  return solveInPlane(f, s[0].radius + r, s[1].radius + r, s[2].radius + r).z2 < 0.0;
+}
+
 Sphere constriction(const std::array<Sphere, 3>& s) {
   Sphere out;
   const FaceFrame f = faceFrame(s);

@@ -44,4 +44,9 @@ Trilateration trilaterate(const std::array<Sphere, 3>& s, double r);
 /// left, or the face is degenerate.
 Sphere constriction(const std::array<Sphere, 3>& s);
 
+/// Whether a sphere of radius `r` (m) slips through the gap between the three spheres,
+/// i.e. is no larger than their constriction (false for a degenerate face). A cheap test
+/// that spares the constriction's search when even the smallest size cannot pass.
+bool passesThrough(const std::array<Sphere, 3>& s, double r);
+
 }  // namespace soilfabric

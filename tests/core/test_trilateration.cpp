@@ -85,6 +85,24 @@ class TestTrilateration : public QObject {
     QCOMPARE(constriction(closed).radius, 0.0);
   }
 
+  void passesThroughAgreesWithTheConstriction() {
+    // Three unit spheres apart: a gap wider than that of the touching triangle.
+    std::array<Sphere, 3> s = unitTriangle();
+    for (Sphere& x : s) x.centre *= 1.1;
+    const double gap = constriction(s).radius;
+    QVERIFY(gap > 0.2);
+    QVERIFY(passesThrough(s, 0.999 * gap));
+    QVERIFY(!passesThrough(s, 1.001 * gap));
+    QVERIFY(passesThrough(s, 1e-3));
+    // No gap left, or no face at all: nothing passes.
+    std::array<Sphere, 3> closed = unitTriangle();
+    for (Sphere& x : closed) x.radius = 1.2;
+    QVERIFY(!passesThrough(closed, 1e-6));
+    const std::array<Sphere, 3> collinear = {Sphere{Vec3(0, 0, 0), 1}, Sphere{Vec3(2, 0, 0), 1},
+                                             Sphere{Vec3(4, 0, 0), 1}};
+    QVERIFY(!passesThrough(collinear, 0.1));
+  }
+
   void tangentToTwoSpheresAndAWall() {
     // Two unit spheres resting on the floor z = 0; a sphere of radius 0.5 on the floor
     // touching both.
