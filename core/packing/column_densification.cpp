@@ -122,7 +122,7 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
       break;
     }
     const double speed = std::min(law.max_speed, remaining / (kChunk * law.dt));
-    sim.setWallServo(kTop, {push, 0.2, speed});
+    sim.setWallServo(kTop, {push, control.servo_gain, speed});
     const dem::StepStatus status = sim.step(kChunk);
     out.steps += kChunk;
     if (!status.ok) break;  // not seen with this law; keep the last good positions

@@ -35,6 +35,9 @@ struct DensificationControl {
   /// Called at the same moments with the particles as they are, for live views.
   std::function<void(const ParticleSet& now)> live;
   const std::atomic<bool>* cancel = nullptr;  ///< Checked every few hundred steps.
+  /// The top wall's servo gain (-), in (0, 1] (dem::WallServo): 0.2 creeps slowly into a
+  /// well-connected specimen; higher pushes faster and leaves fewer contacts.
+  double servo_gain = 0.2;
 };
 
 /// Pushes the specimen `ps` (centred on the origin, inside the side walls of `container`,

@@ -35,6 +35,7 @@ class TestSceneReader : public QObject {
     QCOMPARE(s.fabric.min_contacts, 4);
     QVERIFY(!s.oedometer.has_value());
     QVERIFY(s.specimen.densify);
+    QCOMPARE(s.specimen.densify_gain, 0.2);
     QCOMPARE(s.stop.unbalanced_force.value_or(-1), 0.01);
   }
 
@@ -44,7 +45,8 @@ class TestSceneReader : public QObject {
       "gsd": {"points_mm_percent": [[0.5, 0], [1.5, 100]], "intervals": 10},
       "specimen": {"container": {"cylinder": {"diameter": 0.03, "height": 0.02}},
                    "porosity": 0.4, "density": 2600, "arrangement": "discrete",
-                   "fill": "original", "seed": 7, "densify": false},
+                   "fill": "original", "seed": 7, "densify": false,
+                   "densify_gain": 0.6},
       "particles": [{"x": [0, 0, 0.01], "radius": 0.001, "v": [0, 0, -1], "fixed": true}],
       "walls": [{"point": [0, 0, 0], "normal": [0, 0, 2]}],
       "contact": {"kn": 1e6, "restitution": 0.5, "tension": true, "mu": 0.3,
@@ -63,6 +65,7 @@ class TestSceneReader : public QObject {
     QCOMPARE(s.specimen.fill, PackingFill::Original);
     QCOMPARE(s.specimen.seed, std::uint64_t{7});
     QVERIFY(!s.specimen.densify);
+    QCOMPARE(s.specimen.densify_gain, 0.6);
     QVERIFY(!s.stop.unbalanced_force.has_value());  // null: the kinetic energy alone
     QCOMPARE(s.particles.size(), std::size_t{1});
     QCOMPARE(s.particles[0].fixed, true);
@@ -87,6 +90,7 @@ class TestSceneReader : public QObject {
     s.contact.wall.mu = 0.2;
     s.time.dt = 3e-8;
     s.specimen.densify = false;
+    s.specimen.densify_gain = 0.35;
     s.stop.unbalanced_force.reset();
     const Scene back = parseScene(dumpScene(s));
     // Grading diameters go through mm in the file: compare those to rounding.
@@ -112,6 +116,8 @@ class TestSceneReader : public QObject {
     const QString point =
         errorOf(R"({"gsd": {"points_mm_percent": [[1, 0], [2, 50], [3, 40], [4, 100]]}})");
     QVERIFY2(point.contains("gsd.points_mm_percent[2]"), qPrintable(point));
+    const QString gain = errorOf(R"({"specimen": {"densify_gain": 1.5}})");
+    QVERIFY2(gain.contains("specimen.densify_gain") && gain.contains("(0, 1]"), qPrintable(gain));
   }
 };
 
