@@ -106,9 +106,10 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   constexpr std::int64_t kChunk = 50;
   constexpr int kWindow = 40;  // chunks (2000 steps)
   // Jammed: over the last window the wall, pressing with at least half its load, moved
-  // less than this fraction of its fastest window. Frictionless grains near jamming creep on for a
-  // long time: stopping at 1 % costs about 0.005 in porosity and saves two thirds of the steps
-  // (docs/packing.md).
+  // forwards, but less than this fraction of its fastest window. (A wall that moved back
+  // is not jammed: grains it hit fast are still springing back, as at high servo gains.)
+  // Frictionless grains near jamming creep on for a long time: stopping at 1 % costs about
+  // 0.005 in porosity and saves two thirds of the steps (docs/packing.md).
   constexpr double kJammedSpeed = 0.01;
   const double travel = top - goal, push = law.push_stress * area;
   std::vector<double> history;
@@ -130,7 +131,8 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
     if (history.size() > static_cast<std::size_t>(kWindow)) {
       const double moved = history[history.size() - 1 - kWindow] - z;
       fastest = std::max(fastest, moved);
-      out.jammed = moved < kJammedSpeed * fastest && sim.wallLoad(kTop) >= 0.5 * push;
+      out.jammed =
+          moved > 0.0 && moved < kJammedSpeed * fastest && sim.wallLoad(kTop) >= 0.5 * push;
     }
     if (control.cancel != nullptr && control.cancel->load()) {
       out.cancelled = true;
