@@ -29,6 +29,8 @@ add_library(soilfabric_core STATIC
   dem/container_walls.cpp
   dem/simulation.cpp
   dem/simulation_lists.cpp
+  dem/simulation_relaxation.cpp
+  dem/equilibrium.cpp
   dem/simulation_frame.cpp
   dem/time_step.cpp
   geometry/container.cpp

@@ -46,6 +46,8 @@ soilfabric_add_qtest(test_recorded_frame SOURCES core/test_recorded_frame.cpp
   LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_compaction SOURCES validation/test_compaction.cpp
   LIBS soilfabric_core LABELS validation threads)
+soilfabric_add_qtest(test_equilibrium SOURCES validation/test_equilibrium.cpp
+  LIBS soilfabric_core LABELS unit validation)
 soilfabric_add_qtest(test_cylinder_cell SOURCES validation/test_cylinder_cell.cpp
   LIBS soilfabric_core LABELS validation)
 soilfabric_add_qtest(test_restart SOURCES validation/test_restart.cpp

@@ -186,10 +186,16 @@ void printPackingSummary(const PackingReport& r, std::FILE* to) {
   std::fprintf(to, "Specimen height: %.4g mm (container %.4g mm)\n", r.specimen_height * 1e3,
                r.container_height * 1e3);
   if (r.densification.applied) {
-    std::fprintf(to, "Densified: %.4g mm grown -> %.4g mm in %lld relaxation steps%s\n",
+    std::fprintf(to, "Densified: %.4g mm grown -> %.4g mm in %lld relaxation steps",
                  r.densification.height_before * 1e3, r.densification.height_after * 1e3,
-                 static_cast<long long>(r.densification.steps),
-                 r.densification.jammed ? " (jammed above the container height)" : "");
+                 static_cast<long long>(r.densification.steps));
+    if (r.densification.jammed) {
+      std::fprintf(to,
+                   " (jammed above the container height, settled there to an unbalanced force "
+                   "ratio of %.3g)",
+                   r.densification.unbalanced_force);
+    }
+    std::fprintf(to, "\n");
   }
   std::fprintf(to, "Porosity: %.4f overall (target %.4g); core %.4f, shell %.4f, wall layer %.4f\n",
                m.porosity, r.target_porosity, m.core_porosity, m.shell_porosity,

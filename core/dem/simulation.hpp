@@ -147,6 +147,16 @@ class Simulation {
   double unbalancedForceRatio() const;
   /// Number of particle-particle contacts with overlap > 0 now.
   std::size_t particleContactCount() const;
+  /// Power of the forces of the last step on the free particles, sum of F_i . v_i (W):
+  /// > 0 while they move the way the forces push them (downhill in energy).
+  double power() const;
+  /// Turns the free particles' velocities towards their forces, keeping the speed scale:
+  /// v_i <- (1 - alpha) v_i + alpha |v| F_i / |F|, with |v| and |F| the norms over all free
+  /// particles (the mixing step of the FIRE minimiser, Bitzek et al. 2006). Rotations are
+  /// left alone. alpha in [0, 1].
+  void steerAlongForces(double alpha);
+  /// Sets every particle's velocity and angular velocity to zero.
+  void stopParticles();
   /// Heap memory held by the simulation's arrays (bytes): particle state and per-particle
   /// work arrays, the Verlet list with its histories, and the wall contacts.
   std::size_t memoryBytes() const;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "dem/container_walls.hpp"
+#include "dem/equilibrium.hpp"
 #include "dem/simulation.hpp"
 
 namespace soilfabric {
@@ -111,6 +112,10 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   // Frictionless grains near jamming creep on for a long time: stopping at 1 % costs about
   // 0.005 in porosity and saves two thirds of the steps (docs/packing.md).
   constexpr double kJammedSpeed = 0.01;
+  // Equilibrium: the compaction's own criterion (stop.unbalanced_force); the step limit is
+  // about a third of the default scene's push, which settles in about 16,000 steps.
+  constexpr double kEquilibriumRatio = 0.01;
+  constexpr std::int64_t kEquilibriumSteps = 20000;
   const double travel = top - goal, push = law.push_stress * area;
   std::vector<double> history;
   double fastest = 0.0;  // most travel over a window so far (m)
@@ -140,6 +145,27 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
     }
     if (control.progress) control.progress(std::clamp(1.0 - remaining / travel, 0.0, 1.0));
     if (control.live && out.steps % (20 * kChunk) == 0) control.live(sim.state());
+  }
+
+  // Equilibrium at the jammed height: the pushed grains are still creeping (unbalanced
+  // force ratio about 0.1), and how far the creep has gone decides how many of them touch.
+  // Held at that height, FIRE settles them in a few thousand steps; without it the primary
+  // fabric depended on the servo gain by 28 percentage points (docs/benchmarks.md). A
+  // column that reached the container height is looser than jammed and has no network to
+  // balance (on WG Cu 3.5 the ratio stayed at 0.77 over 20,000 steps): it is left as it is.
+  if (out.jammed) {
+    sim.setWallVelocity(kTop, Vec3::Zero());
+    dem::EquilibriumTarget balance;
+    balance.unbalanced_force = kEquilibriumRatio;
+    balance.max_steps = kEquilibriumSteps;
+    balance.cancel = control.cancel;
+    const dem::EquilibriumResult settled = dem::relaxToEquilibrium(sim, balance);
+    out.steps += settled.steps;
+    out.unbalanced_force = settled.unbalanced_force;
+    if (settled.cancelled) {
+      out.cancelled = true;
+      return out;
+    }
   }
 
   // Release: a wall at the goal stays there; a jammed column is unloaded to a token load,

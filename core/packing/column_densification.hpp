@@ -26,6 +26,10 @@ struct ColumnDensification {
   double height_after = 0.0;   ///< Specimen height after (m).
   bool jammed = false;         ///< The grains jammed above the container height.
   std::int64_t steps = 0;      ///< DEM steps run (-).
+  /// Jammed columns: the unbalanced force ratio reached at the jammed height before the
+  /// load was released (-), the grains settled towards static equilibrium there
+  /// (docs/packing.md); 0 when not jammed.
+  double unbalanced_force = 0.0;
   bool cancelled = false;
 };
 

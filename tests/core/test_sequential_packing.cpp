@@ -218,6 +218,10 @@ class TestSequentialPacking : public QObject {
                               .arg(d.height_after)));
       // Not jammed: the container height and so the target porosity are reached.
       if (!d.jammed) QVERIFY(std::abs(after.measures.porosity - 0.35) <= 0.01);
+      // Jammed: settled towards static equilibrium at the jammed height before the release
+      // (target 0.01, the step limit may stop it just above; the push ends near 0.1).
+      if (d.jammed)
+        QVERIFY2(d.unbalanced_force < 0.02, qPrintable(QString::number(d.unbalanced_force)));
       // Grains end touching or nearly so, well inside the allowed overlap.
       QVERIFY2(worstOverlap(dense.particles) < 1e-3,
                qPrintable(QString::number(worstOverlap(dense.particles))));

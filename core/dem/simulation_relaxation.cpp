@@ -1,0 +1,44 @@
+// What an energy minimiser needs of a Simulation between steps (FIRE, equilibrium.hpp): the
+// power of the forces, steering the velocities along the forces, and a full stop.
+
+#include <cmath>
+
+#include "dem/simulation.hpp"
+#include "dem/simulation_detail.hpp"
+
+namespace soilfabric::dem {
+
+using detail::chunkedSum;
+using detail::kParallelFrom;
+
+double Simulation::power() const {
+  return chunkedSum(p_.size(), [&](std::size_t i) {
+    return p_.fixed[i] != 0 ? 0.0 : force_[i].dot(p_.velocity[i]);
+  });
+}
+
+void Simulation::steerAlongForces(double alpha) {
+  const std::size_t n = p_.size();
+  const double v2 = chunkedSum(
+      n, [&](std::size_t i) { return p_.fixed[i] != 0 ? 0.0 : p_.velocity[i].squaredNorm(); });
+  const double f2 = chunkedSum(
+      n, [&](std::size_t i) { return p_.fixed[i] != 0 ? 0.0 : force_[i].squaredNorm(); });
+  if (!(f2 > 0.0)) return;
+  const double scale = alpha * std::sqrt(v2 / f2);
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.fixed[i] != 0) continue;
+    p_.velocity[i] = (1.0 - alpha) * p_.velocity[i] + scale * force_[i];
+  }
+}
+
+void Simulation::stopParticles() {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.velocity[i] = Vec3::Zero();
+    p_.angular_velocity[i] = Vec3::Zero();
+  }
+}
+
+}  // namespace soilfabric::dem
