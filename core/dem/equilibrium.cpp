@@ -5,7 +5,7 @@ namespace soilfabric::dem {
 EquilibriumResult relaxToEquilibrium(Simulation& sim, const EquilibriumTarget& target) {
   // FIRE's published defaults (N_min, f_alpha, alpha_start); the time step stays fixed,
   // since the engine's step is already near the lightest grain's limit.
-  constexpr int kSteerEvery = 5;      // steps between updates: each update is two passes
+  constexpr int kSteerEvery = 5;      // steps between updates: an update is up to four passes
   constexpr int kCheckEvery = 10;     // updates between equilibrium checks
   constexpr int kPositiveBefore = 5;  // N_min
   constexpr double kAlphaStart = 0.1, kAlphaShrink = 0.99;
