@@ -220,8 +220,10 @@ class TestSequentialPacking : public QObject {
       if (!d.jammed) QVERIFY(std::abs(after.measures.porosity - 0.35) <= 0.01);
       // Jammed: settled towards static equilibrium at the jammed height before the release
       // (target 0.01, the step limit may stop it just above; the push ends near 0.1).
+      // (> 0: the ratio was measured, not left at its default.)
       if (d.jammed)
-        QVERIFY2(d.unbalanced_force < 0.02, qPrintable(QString::number(d.unbalanced_force)));
+        QVERIFY2(d.unbalanced_force > 0.0 && d.unbalanced_force < 0.02,
+                 qPrintable(QString::number(d.unbalanced_force)));
       // Grains end touching or nearly so, well inside the allowed overlap.
       QVERIFY2(worstOverlap(dense.particles) < 1e-3,
                qPrintable(QString::number(worstOverlap(dense.particles))));
