@@ -17,11 +17,14 @@ void Progress::update(double fraction, const std::string& detail) {
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const int percent = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100.0);
-  const double eta = fraction > 1e-6 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+  // Extrapolating from under 1 % is noise (a densification's first 50 steps gave 27,611 s).
+  char eta[32] = "ETA unknown";
+  if (fraction >= 0.01)
+    std::snprintf(eta, sizeof eta, "ETA %.1f s", elapsed * (1.0 - fraction) / fraction);
   if (terminal_) {
     if (std::chrono::duration<double>(now - last_).count() < 0.1 && percent < 100) return;
     const int filled = percent * 30 / 100;
-    std::fprintf(stderr, "\r%s [%-30s] %3d%% %s, ETA %.1f s   ", stage_.c_str(),
+    std::fprintf(stderr, "\r%s [%-30s] %3d%% %s, %s   ", stage_.c_str(),
                  std::string(static_cast<std::size_t>(filled), '#').c_str(), percent,
                  detail.c_str(), eta);
     std::fflush(stderr);
@@ -30,7 +33,7 @@ void Progress::update(double fraction, const std::string& detail) {
     if (percent / 10 == last_percent_ / 10 &&
         std::chrono::duration<double>(now - last_).count() < 10.0)
       return;
-    std::fprintf(stderr, "%s: %d%% %s, elapsed %.1f s, ETA %.1f s\n", stage_.c_str(), percent,
+    std::fprintf(stderr, "%s: %d%% %s, elapsed %.1f s, %s\n", stage_.c_str(), percent,
                  detail.c_str(), elapsed, eta);
   }
   last_percent_ = percent;

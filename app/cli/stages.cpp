@@ -191,10 +191,12 @@ void printPackingSummary(const PackingReport& r, std::FILE* to) {
                  static_cast<long long>(r.densification.steps));
     if (r.densification.jammed) {
       std::fprintf(to,
-                   " (jammed above the container height, settled there to an unbalanced force "
-                   "ratio of %.3g)",
+                   " (jammed above the container height in equilibrium under the piston, "
+                   "unbalanced force ratio %.3g)",
                    r.densification.unbalanced_force);
     }
+    std::fprintf(to, "; released to %.2g of the pressed elastic energy",
+                 r.densification.released_energy);
     std::fprintf(to, "\n");
   }
   std::fprintf(to, "Porosity: %.4f overall (target %.4g); core %.4f, shell %.4f, wall layer %.4f\n",

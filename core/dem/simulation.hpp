@@ -150,10 +150,12 @@ class Simulation {
   /// Power of the forces of the last step on the free particles, sum of F_i . v_i (W):
   /// > 0 while they move the way the forces push them (downhill in energy).
   double power() const;
-  /// Turns the free particles' velocities towards their forces, keeping the speed scale:
-  /// v_i <- (1 - alpha) v_i + alpha |v| F_i / |F|, with |v| and |F| the norms over all free
-  /// particles (the mixing step of the FIRE minimiser, Bitzek et al. 2006). Rotations are
-  /// left alone. alpha in [0, 1].
+  /// Turns the free particles' velocities towards their accelerations (the mixing step of
+  /// the FIRE minimiser, Bitzek et al. 2006, in mass-weighted coordinates):
+  /// v_i <- (1 - alpha) v_i + alpha (|u| / |g|) F_i / m_i, with |u|^2 = sum m v^2 and
+  /// |g|^2 = sum F^2 / m over the free particles. The kinetic energy never grows; for
+  /// equal masses this is v <- (1 - alpha) v + alpha |v| F / |F|. Rotations are left
+  /// alone. alpha in [0, 1].
   void steerAlongForces(double alpha);
   /// Sets every particle's velocity and angular velocity to zero.
   void stopParticles();

@@ -18,17 +18,24 @@ double Simulation::power() const {
 }
 
 void Simulation::steerAlongForces(double alpha) {
+  // In mass-weighted coordinates (u = sqrt(m) v, g = F / sqrt(m)) every particle has unit
+  // mass, and the mix of u with |u| g / |g| can only lower the kinetic energy |u|^2 / 2.
+  // Mixing v with |v| F / |F| instead hands heavy grains, whose forces are large, more
+  // energy than the light ones give up: the engine's guard stopped a 70,849-grain wide
+  // grading within 50 steps.
   const std::size_t n = p_.size();
-  const double v2 = chunkedSum(
-      n, [&](std::size_t i) { return p_.fixed[i] != 0 ? 0.0 : p_.velocity[i].squaredNorm(); });
-  const double f2 = chunkedSum(
-      n, [&](std::size_t i) { return p_.fixed[i] != 0 ? 0.0 : force_[i].squaredNorm(); });
-  if (!(f2 > 0.0)) return;
-  const double scale = alpha * std::sqrt(v2 / f2);
+  const double u2 = chunkedSum(n, [&](std::size_t i) {
+    return p_.fixed[i] != 0 ? 0.0 : mass_[i] * p_.velocity[i].squaredNorm();
+  });
+  const double g2 = chunkedSum(n, [&](std::size_t i) {
+    return p_.fixed[i] != 0 ? 0.0 : inv_mass_[i] * force_[i].squaredNorm();
+  });
+  if (!(g2 > 0.0)) return;
+  const double scale = alpha * std::sqrt(u2 / g2);
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.fixed[i] != 0) continue;
-    p_.velocity[i] = (1.0 - alpha) * p_.velocity[i] + scale * force_[i];
+    p_.velocity[i] = (1.0 - alpha) * p_.velocity[i] + scale * inv_mass_[i] * force_[i];
   }
 }
 

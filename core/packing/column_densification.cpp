@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
+#include "common/error.hpp"
 #include "dem/container_walls.hpp"
 #include "dem/equilibrium.hpp"
 #include "dem/simulation.hpp"
@@ -15,12 +17,11 @@ namespace {
 // The relaxation is geometric: only the final positions matter, so its law is chosen for
 // speed and is scale-free, set by a reference grain of mean radius and mean mass.
 struct Relaxation {
-  double kn = 0.0;               // N/m, any value: times and loads scale with it
-  double push_stress = 0.0;      // Pa: the top wall's load while pushing
-  double release_stress = 0.0;   // Pa: its load while the grains come to rest
-  double max_speed = 0.0;        // m/s
-  double dt = 0.0;               // s
-  double settle_distance = 0.0;  // m: the wall is at its goal when this close
+  double kn = 0.0;              // N/m, any value: times and loads scale with it
+  double push_stress = 0.0;     // Pa: the top wall's load while pushing
+  double release_stress = 0.0;  // Pa: its load while the grains come to rest
+  double max_speed = 0.0;       // m/s
+  double dt = 0.0;              // s
 };
 
 Relaxation relaxationFor(const ParticleSet& ps) {
@@ -41,12 +42,32 @@ Relaxation relaxationFor(const ParticleSet& ps) {
   r.release_stress = 1.0e-3 * r.push_stress;
   // A few percent of the grain-scale wave speed: fast, yet the grains keep up.
   r.max_speed = 0.02 * d_ref * std::sqrt(r.kn / m_ref);
-  // A fifth of sqrt(m/k) for the lightest grain (the stable limit is sqrt(2 m / k)).
-  // Giving every grain the mean mass would allow a larger step, but made wide gradings
-  // unstable (energy growing within 20 steps for WG Cu 3.5).
+  // A fifth of sqrt(m/k) for the lightest grain (the stable limit is sqrt(2 m / k)), its
+  // mass raised first (raiseLightGrains). Giving every grain the mean mass would allow a
+  // larger step, but lightens the coarse grains that touch many fines, and made wide
+  // gradings unstable (energy growing within 20 steps for WG Cu 3.5).
   r.dt = 0.2 * std::sqrt(m_min / r.kn);
-  r.settle_distance = 1.0e-4 * d_ref;
   return r;
+}
+
+// Only the end state of the relaxation counts, so the grains' inertia is free: grains
+// lighter than one of the mean diameter are given its mass (by raising their density).
+// The step is set by the lightest grain and no grain becomes lighter, so the step grows
+// by sqrt(m_floor / m_min) with the same margin: 1.6-1.9 times fewer steps on the
+// presets (docs/packing.md).
+void raiseLightGrains(ParticleSet& ps) {
+  double r_sum = 0.0, rho_sum = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    r_sum += ps.radius[i];
+    rho_sum += ps.density[i];
+  }
+  const double n = static_cast<double>(ps.size());
+  const double r_ref = r_sum / n;
+  const double floor = (rho_sum / n) * (4.0 / 3.0) * std::numbers::pi * r_ref * r_ref * r_ref;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double m = ps.mass(i);
+    if (m < floor) ps.density[i] *= floor / m;
+  }
 }
 
 dem::SimulationSettings settingsFor(const Relaxation& r) {
@@ -94,94 +115,85 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   const double area = cell.area();
   const double goal = bottom + target;  // where the top wall is to end
 
-  const Relaxation law = relaxationFor(ps);
   ParticleSet start = ps;
+  raiseLightGrains(start);
+  const Relaxation law = relaxationFor(start);
   std::fill(start.velocity.begin(), start.velocity.end(), Vec3::Zero());
   std::fill(start.angular_velocity.begin(), start.angular_velocity.end(), Vec3::Zero());
   std::vector<dem::Wall> walls = dem::cellWalls(cell);
   const std::size_t kTop = dem::topWallIndex(walls.size());
   dem::Simulation sim(start, std::move(walls), settingsFor(law));
 
-  // Push: a servo at push_stress whose speed limit shrinks near the goal so the wall lands
-  // on it.
-  constexpr std::int64_t kChunk = 50;
-  constexpr int kWindow = 40;  // chunks (2000 steps)
-  // Jammed: over the last window the wall, pressing with at least half its load, moved
-  // forwards, but less than this fraction of its fastest window. (A wall that moved back
-  // is not jammed: grains it hit fast are still springing back, as at high servo gains.)
-  // Frictionless grains near jamming creep on for a long time: stopping at 1 % costs about
-  // 0.005 in porosity and saves two thirds of the steps (docs/packing.md).
-  constexpr double kJammedSpeed = 0.01;
-  // Equilibrium: the compaction's own criterion (stop.unbalanced_force); the step limit is
-  // about a third of the default scene's push, which settles in about 16,000 steps.
+  // Equilibrium: the compaction's own criterion (stop.unbalanced_force). The step limit is
+  // a safety net, seven times the default scene's push.
   constexpr double kEquilibriumRatio = 0.01;
-  constexpr std::int64_t kEquilibriumSteps = 20000;
-  const double travel = top - goal, push = law.push_stress * area;
-  std::vector<double> history;
-  double fastest = 0.0;  // most travel over a window so far (m)
-  bool reached = false;
-  while (!reached && !out.jammed) {
-    const double z = sim.walls()[kTop].point.z();
-    const double remaining = z - goal;
-    if (remaining <= law.settle_distance) {
-      reached = true;
-      break;
-    }
-    const double speed = std::min(law.max_speed, remaining / (kChunk * law.dt));
-    sim.setWallServo(kTop, {push, control.servo_gain, speed});
-    const dem::StepStatus status = sim.step(kChunk);
-    out.steps += kChunk;
-    if (!status.ok) break;  // not seen with this law; keep the last good positions
-    history.push_back(z);
-    if (history.size() > static_cast<std::size_t>(kWindow)) {
-      const double moved = history[history.size() - 1 - kWindow] - z;
-      fastest = std::max(fastest, moved);
-      out.jammed =
-          moved > 0.0 && moved < kJammedSpeed * fastest && sim.wallLoad(kTop) >= 0.5 * push;
-    }
-    if (control.cancel != nullptr && control.cancel->load()) {
-      out.cancelled = true;
-      return out;
-    }
+  constexpr std::int64_t kPushSteps = 300000;
+  constexpr std::int64_t kLiveEvery = 1000;      // steps between live views
+  constexpr double kReleasedEnergy = 1e-6;       // of the elastic energy after the push
+  constexpr std::int64_t kReleaseSteps = 20000;  // safety net
+
+  // Push and settle in one minimisation: the top wall is a free piston under push_stress
+  // (dem::Piston), and FIRE moves it and the grains together until they carry its load in
+  // static equilibrium (jammed) or it lands on the goal. A stress servo creeps: its speed
+  // is bounded by the springs of the grains it touches, which give way, so the pushed
+  // grains were still moving at the end and had to be settled after it.
+  // The piston's mass is the column's: a tenth of it chattered on the top grains and never
+  // settled; the column's mass and three times it settle alike (docs/packing.md).
+  double column_mass = 0.0;
+  for (std::size_t i = 0; i < start.size(); ++i) column_mass += start.mass(i);
+  const double travel = top - goal;
+  dem::EquilibriumTarget push;
+  push.unbalanced_force = kEquilibriumRatio;
+  push.max_steps = kPushSteps;
+  push.cancel = control.cancel;
+  push.piston = dem::Piston{kTop, law.push_stress * area, column_mass, law.max_speed, travel};
+  push.on_check = [&](const dem::Simulation& now) {
+    const double remaining = now.walls()[kTop].point.z() - goal;
     if (control.progress) control.progress(std::clamp(1.0 - remaining / travel, 0.0, 1.0));
-    if (control.live && out.steps % (20 * kChunk) == 0) control.live(sim.state());
+    if (control.live && now.stepCount() % kLiveEvery == 0) control.live(now.state());
+  };
+  const dem::EquilibriumResult pushed = dem::relaxToEquilibrium(sim, push);
+  out.steps = pushed.steps;
+  if (!pushed.status.ok) {
+    throw Error("densifying the grown column failed: " + pushed.status.message +
+                " (the relaxation's own law; please report the scene)");
   }
+  if (pushed.cancelled) {
+    out.cancelled = true;
+    return out;
+  }
+  const bool reached = pushed.piston_stopped;
+  out.jammed = !reached;
+  if (out.jammed) out.unbalanced_force = pushed.unbalanced_force;
 
-  // Equilibrium at the jammed height: the pushed grains are still creeping (unbalanced
-  // force ratio about 0.1), and how far the creep has gone decides how many of them touch.
-  // Held at that height, FIRE settles them in a few thousand steps; without it the primary
-  // fabric depended on the servo gain by 28 percentage points (docs/benchmarks.md). A
-  // column that reached the container height is looser than jammed and has no network to
-  // balance (on WG Cu 3.5 the ratio stayed at 0.77 over 20,000 steps): it is left as it is.
+  // Release, by the same minimisation until the springs hold a millionth of the energy
+  // they held at the end of the push: a jammed column with the piston under a token load
+  // (release_stress), a column that reached the goal with the wall held there. The
+  // grains end touching, in the network the push built, neither pressed nor flung apart.
+  // (Releasing for a fixed number of damped steps instead left some of the push's
+  // overlaps in place, and the default scene's primary fabric varied from 54 to 69 % with
+  // that number; docs/benchmarks.md.)
+  dem::EquilibriumTarget release;
+  release.unbalanced_force = 0.0;  // ended by the energy, or the step limit
+  const double pushed_energy = sim.elasticEnergy();
+  release.elastic_energy = kReleasedEnergy * pushed_energy;
+  release.max_steps = kReleaseSteps;
+  release.cancel = control.cancel;
   if (out.jammed) {
-    sim.setWallVelocity(kTop, Vec3::Zero());
-    dem::EquilibriumTarget balance;
-    balance.unbalanced_force = kEquilibriumRatio;
-    balance.max_steps = kEquilibriumSteps;
-    balance.cancel = control.cancel;
-    const dem::EquilibriumResult settled = dem::relaxToEquilibrium(sim, balance);
-    out.steps += settled.steps;
-    out.unbalanced_force = settled.unbalanced_force;
-    if (settled.cancelled) {
+    release.piston = dem::Piston{kTop, law.release_stress * area, column_mass, law.max_speed};
+  }
+  if (pushed_energy > 0.0) {
+    const dem::EquilibriumResult released = dem::relaxToEquilibrium(sim, release);
+    out.steps += released.steps;
+    if (!released.status.ok) {
+      throw Error("releasing the densified column failed: " + released.status.message +
+                  " (the relaxation's own law; please report the scene)");
+    }
+    out.released_energy = sim.elasticEnergy() / pushed_energy;
+    if (released.cancelled) {
       out.cancelled = true;
       return out;
     }
-  }
-
-  // Release: a wall at the goal stays there; a jammed column is unloaded to a token load,
-  // and the grains come to rest (kinetic energy a millionth of its peak, or a time limit).
-  if (reached) {
-    sim.setWallVelocity(kTop, Vec3::Zero());
-  } else {
-    sim.setWallServo(kTop, {law.release_stress * area, 0.2, 0.1 * law.max_speed});
-  }
-  double peak = sim.kineticEnergy();
-  for (int chunk = 0; chunk < 200; ++chunk) {
-    if (!sim.step(kChunk).ok) break;
-    out.steps += kChunk;
-    const double kinetic = sim.kineticEnergy();
-    peak = std::max(peak, kinetic);
-    if (kinetic <= 1e-6 * peak) break;
   }
 
   ps.position = sim.state().position;

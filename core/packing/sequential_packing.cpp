@@ -595,7 +595,6 @@ PackingResult packSpecimen(const ParticleList& list, const Container& container,
     control.progress = options.densifying;
     control.live = options.placed;
     control.cancel = options.cancel;
-    control.servo_gain = options.densify_gain;
     result.densification = densifyColumn(result.particles, container, control);
     result.cancelled = result.densification.cancelled;
     if (result.densification.applied) {

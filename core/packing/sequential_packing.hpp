@@ -37,8 +37,6 @@ struct PackingOptions {
   /// height (column_densification.hpp). Off: keep the column as grown (for checking the
   /// placement rules).
   bool densify = true;
-  /// Servo gain of the densification's top wall (-), in (0, 1] (DensificationControl).
-  double densify_gain = 0.2;
   /// Called during the densification with the fraction of the height difference closed.
   std::function<void(double fraction)> densifying;
 };

@@ -13,7 +13,6 @@ PackedSpecimen packScene(const Scene& scene, const PackingOptions& hooks) {
   options.fill = scene.specimen.fill;
   options.seed = scene.specimen.seed;
   options.densify = scene.specimen.densify;
-  options.densify_gain = scene.specimen.densify_gain;
   out.packing =
       packSpecimen(out.gsd.list, scene.specimen.container, scene.specimen.density, options);
   out.report =

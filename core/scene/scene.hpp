@@ -41,10 +41,6 @@ struct SpecimenSection {
   /// Complete fill: a grown column taller than the container is densified to its height
   /// by a short frictionless DEM relaxation (docs/packing.md); false keeps it as grown.
   bool densify = true;
-  /// Servo gain of the densification's top wall (-), in (0, 1]: the fraction of its load
-  /// error corrected per step. Higher is faster; the primary fabric depends on it
-  /// (docs/benchmarks.md), so it is part of how a specimen is prepared.
-  double densify_gain = 0.2;
   bool operator==(const SpecimenSection&) const = default;
 };
 

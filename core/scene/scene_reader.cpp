@@ -94,7 +94,6 @@ SpecimenSection readSpecimen(const json& node) {
                : PackingFill::Complete;
   s.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, 9007199254740991LL));
   s.densify = f.boolean("densify", s.densify);
-  s.densify_gain = f.number("densify_gain", s.densify_gain, NumberRange{0.0, 1.0, true, false}, "");
   f.rejectUnknownKeys();
   return s;
 }

@@ -95,7 +95,6 @@ json sceneToJson(const Scene& scene) {
             {"arrangement", arrangementName(s.arrangement)},
             {"fill", fillName(s.fill)},
             {"densify", s.densify},
-            {"densify_gain", s.densify_gain},
             {"seed", s.seed}}},
           {"particles", particles},
           {"walls", walls},

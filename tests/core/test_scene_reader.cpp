@@ -35,7 +35,6 @@ class TestSceneReader : public QObject {
     QCOMPARE(s.fabric.min_contacts, 4);
     QVERIFY(!s.oedometer.has_value());
     QVERIFY(s.specimen.densify);
-    QCOMPARE(s.specimen.densify_gain, 0.2);
     QCOMPARE(s.stop.unbalanced_force.value_or(-1), 0.01);
   }
 
@@ -45,8 +44,7 @@ class TestSceneReader : public QObject {
       "gsd": {"points_mm_percent": [[0.5, 0], [1.5, 100]], "intervals": 10},
       "specimen": {"container": {"cylinder": {"diameter": 0.03, "height": 0.02}},
                    "porosity": 0.4, "density": 2600, "arrangement": "discrete",
-                   "fill": "original", "seed": 7, "densify": false,
-                   "densify_gain": 0.6},
+                   "fill": "original", "seed": 7, "densify": false},
       "particles": [{"x": [0, 0, 0.01], "radius": 0.001, "v": [0, 0, -1], "fixed": true}],
       "walls": [{"point": [0, 0, 0], "normal": [0, 0, 2]}],
       "contact": {"kn": 1e6, "restitution": 0.5, "tension": true, "mu": 0.3,
@@ -65,7 +63,6 @@ class TestSceneReader : public QObject {
     QCOMPARE(s.specimen.fill, PackingFill::Original);
     QCOMPARE(s.specimen.seed, std::uint64_t{7});
     QVERIFY(!s.specimen.densify);
-    QCOMPARE(s.specimen.densify_gain, 0.6);
     QVERIFY(!s.stop.unbalanced_force.has_value());  // null: the kinetic energy alone
     QCOMPARE(s.particles.size(), std::size_t{1});
     QCOMPARE(s.particles[0].fixed, true);
@@ -90,7 +87,6 @@ class TestSceneReader : public QObject {
     s.contact.wall.mu = 0.2;
     s.time.dt = 3e-8;
     s.specimen.densify = false;
-    s.specimen.densify_gain = 0.35;
     s.stop.unbalanced_force.reset();
     const Scene back = parseScene(dumpScene(s));
     // Grading diameters go through mm in the file: compare those to rounding.
@@ -116,8 +112,11 @@ class TestSceneReader : public QObject {
     const QString point =
         errorOf(R"({"gsd": {"points_mm_percent": [[1, 0], [2, 50], [3, 40], [4, 100]]}})");
     QVERIFY2(point.contains("gsd.points_mm_percent[2]"), qPrintable(point));
-    const QString gain = errorOf(R"({"specimen": {"densify_gain": 1.5}})");
-    QVERIFY2(gain.contains("specimen.densify_gain") && gain.contains("(0, 1]"), qPrintable(gain));
+    // The servo gain of the densification's old top wall is gone with it (its piston has
+    // none): a scene that still sets it is told so, not silently run another way.
+    const QString gain = errorOf(R"({"specimen": {"densify_gain": 0.2}})");
+    QVERIFY2(gain.contains("specimen.densify_gain") && gain.contains("unknown key"),
+             qPrintable(gain));
   }
 };
 

@@ -218,12 +218,15 @@ class TestSequentialPacking : public QObject {
                               .arg(d.height_after)));
       // Not jammed: the container height and so the target porosity are reached.
       if (!d.jammed) QVERIFY(std::abs(after.measures.porosity - 0.35) <= 0.01);
-      // Jammed: settled towards static equilibrium at the jammed height before the release
-      // (target 0.01, the step limit may stop it just above; the push ends near 0.1).
-      // (> 0: the ratio was measured, not left at its default.)
+      // Jammed: in static equilibrium under the piston before the release (target 0.01;
+      // > 0: the ratio was measured, not left at its default).
       if (d.jammed)
-        QVERIFY2(d.unbalanced_force > 0.0 && d.unbalanced_force < 0.02,
+        QVERIFY2(d.unbalanced_force > 0.0 && d.unbalanced_force < 0.01,
                  qPrintable(QString::number(d.unbalanced_force)));
+      // Released until the springs hold at most a millionth of their pressed energy: the
+      // grains are handed over touching, not pressed (> 0: measured, not a default).
+      QVERIFY2(d.released_energy > 0.0 && d.released_energy <= 1e-6,
+               qPrintable(QString::number(d.released_energy)));
       // Grains end touching or nearly so, well inside the allowed overlap.
       QVERIFY2(worstOverlap(dense.particles) < 1e-3,
                qPrintable(QString::number(worstOverlap(dense.particles))));

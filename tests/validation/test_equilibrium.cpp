@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
 #include "dem/equilibrium.hpp"
 #include "dem/simulation.hpp"
 #include "validation/analytic_setup.hpp"
@@ -61,6 +62,112 @@ class TestEquilibrium : public QObject {
     sim.stopParticles();
     QVERIFY(sim.state().velocity[0] == Vec3::Zero());
     QCOMPARE(sim.kineticEnergy(), 0.0);
+  }
+
+  void steeringNeverAddsKineticEnergy() {
+    // A light sphere moving, a heavy one at rest, both falling (force m g). Mixing v with
+    // |v| F / |F| would hand the heavy sphere, whose force is the larger, about the light
+    // one's speed and so 27 times its energy; in mass-weighted form both get the same
+    // velocity along g, and the energy stays the light sphere's.
+    const double r_light = 1e-3, r_heavy = 3e-3, v0 = 0.2;
+    SimulationSettings s = frictionless(1e5, 1e-7);
+    s.gravity = Vec3(0, 0, -9.81);
+    ParticleSet ps;
+    ps.add(Vec3::Zero(), r_light, kDensity, -1);
+    ps.add(Vec3(0.1, 0, 0), r_heavy, kDensity, -1);
+    ps.velocity[0] = Vec3(v0, 0, 0);
+    Simulation sim(ps, {}, s);
+    sim.step(1);
+    const double before = sim.kineticEnergy();
+    sim.steerAlongForces(1.0);
+    const ParticleSet after = sim.state();
+    QVERIFY2(sim.kineticEnergy() <= before * (1 + 1e-12),
+             qPrintable(QString("%1 J -> %2 J").arg(before).arg(sim.kineticEnergy())));
+    QVERIFY(std::abs(sim.kineticEnergy() - before) <= 1e-9 * before);
+    QVERIFY((after.velocity[0] - after.velocity[1]).norm() <= 1e-12 * after.velocity[0].norm());
+    QVERIFY(std::abs(after.velocity[0].x()) <= 1e-12 * after.velocity[0].norm());
+    QVERIFY(after.velocity[0].z() < 0.0);
+  }
+
+  void pistonFindsTheHeightThatCarriesItsLoad() {
+    // A sphere on a fixed base under a free piston pressing with F: in equilibrium both
+    // contacts carry F, each overlapping by F / kn, so the piston ends 2 F / kn below the
+    // sphere's top. Then released to a thousandth of the load, by the elastic energy.
+    const double r = 1e-3, kn = 1e5, load = 1.0;
+    SimulationSettings s = frictionless(kn, 0.05 * std::sqrt(mass(r) / kn));
+    Simulation sim(oneSphere(Vec3(0, 0, r), r),
+                   {plane(Vec3::Zero(), Vec3::UnitZ()), plane(Vec3(0, 0, 2 * r), -Vec3::UnitZ())},
+                   s);
+    EquilibriumTarget target;
+    target.unbalanced_force = 1e-6;
+    target.max_steps = 200000;
+    target.piston = Piston{1, load, 10 * mass(r), 1.0};
+    int checks = 0;
+    target.on_check = [&](const Simulation&) { ++checks; };
+    const EquilibriumResult done = relaxToEquilibrium(sim, target);
+    QVERIFY(done.status.ok);
+    QVERIFY2(done.reached, qPrintable(QString("ratio %1 after %2 steps, piston load %3 N")
+                                          .arg(done.unbalanced_force)
+                                          .arg(done.steps)
+                                          .arg(sim.wallLoad(1))));
+    QVERIFY(!done.piston_stopped);
+    QVERIFY(checks > 0);
+    const double overlap = load / kn;
+    const double z = sim.walls()[1].point.z();
+    QVERIFY2(std::abs(z - (2 * r - 2 * overlap)) <= 1e-5 * 2 * overlap,
+             qPrintable(QString("piston at %1 m, expected %2 m").arg(z).arg(2 * r - 2 * overlap)));
+    QVERIFY(std::abs(sim.wallLoad(0) - load) <= 1e-5 * load);
+    QCOMPARE(sim.walls()[1].velocity, Vec3::Zero());  // left standing
+
+    const double pressed = sim.elasticEnergy();
+    EquilibriumTarget release;
+    release.unbalanced_force = 0.0;  // only the energy can end it
+    release.elastic_energy = 1e-6 * pressed;
+    release.max_steps = 200000;
+    release.piston = Piston{1, 1e-3 * load, 10 * mass(r), 1.0};
+    const EquilibriumResult released = relaxToEquilibrium(sim, release);
+    QVERIFY(released.reached);
+    QVERIFY(sim.elasticEnergy() <= 1e-6 * pressed);
+    QVERIFY(sim.walls()[1].point.z() > z);  // it backed off
+  }
+
+  void pistonStopsAtItsTravelLimit() {
+    // Nothing under it carries the load: it advances exactly max_travel and stops there.
+    const double r = 1e-3, kn = 1e5;
+    SimulationSettings s = frictionless(kn, 0.05 * std::sqrt(mass(r) / kn));
+    Simulation sim(oneSphere(Vec3(0, 0, r), r),
+                   {plane(Vec3::Zero(), Vec3::UnitZ()), plane(Vec3(0, 0, 5 * r), -Vec3::UnitZ())},
+                   s);
+    EquilibriumTarget target;
+    target.max_steps = 200000;
+    target.piston = Piston{1, 1.0, mass(r), 1.0, 1.5 * r};
+    const EquilibriumResult done = relaxToEquilibrium(sim, target);
+    QVERIFY(done.piston_stopped);
+    QVERIFY(done.steps < target.max_steps);
+    QVERIFY2(std::abs(sim.walls()[1].point.z() - 3.5 * r) <= 1e-9 * r,
+             qPrintable(QString::number(sim.walls()[1].point.z())));
+    QCOMPARE(sim.walls()[1].velocity, Vec3::Zero());
+  }
+
+  void pistonInputIsChecked() {
+    const double r = 1e-3;
+    SimulationSettings s = frictionless(1e5, 1e-7);
+    Simulation sim(oneSphere(Vec3(0, 0, r), r), {plane(Vec3::Zero(), Vec3::UnitZ())}, s);
+    const auto errorOf = [&](const Piston& p) {
+      EquilibriumTarget target;
+      target.piston = p;
+      try {
+        relaxToEquilibrium(sim, target);
+      } catch (const InputError& e) {
+        return QString(e.what());
+      }
+      return QString();
+    };
+    QVERIFY(errorOf(Piston{3, 1.0, 1.0, 1.0}).contains("piston.wall"));
+    QVERIFY(errorOf(Piston{0, 0.0, 1.0, 1.0}).contains("piston.load"));
+    QVERIFY(errorOf(Piston{0, 1.0, -1.0, 1.0}).contains("piston.mass"));
+    QVERIFY(errorOf(Piston{0, 1.0, 1.0, 0.0}).contains("piston.max_speed"));
+    QVERIFY(errorOf(Piston{0, 1.0, 1.0, 1.0, 0.0}).contains("piston.max_travel"));
   }
 
   void undampedSphereBetweenWallsComesToRestCentred() {
