@@ -119,7 +119,7 @@ EquilibriumResult relaxToEquilibrium(Simulation& sim, const EquilibriumTarget& t
       if (piston && !piston->advance(sim, interval)) out.piston_stopped = true;
     }
     out.unbalanced_force = sim.unbalancedForceRatio();
-    if (target.on_check) target.on_check(sim);
+    if (target.on_check) target.on_check(sim, out.unbalanced_force);
     if (target.cancel != nullptr && target.cancel->load()) {
       out.cancelled = true;
       return out;

@@ -40,8 +40,9 @@ struct EquilibriumTarget {
   std::int64_t max_steps = 20000;             ///< Safety net (steps).
   const std::atomic<bool>* cancel = nullptr;  ///< Checked every few dozen steps.
   std::optional<Piston> piston;               ///< None: walls move as they are set.
-  /// Called at every equilibrium check (every 50 steps), for progress and live views.
-  std::function<void(const Simulation&)> on_check;
+  /// Called at every equilibrium check (every 50 steps) with the unbalanced force ratio
+  /// just measured (-), for progress and live views.
+  std::function<void(const Simulation&, double unbalanced_force)> on_check;
 };
 
 struct EquilibriumResult {

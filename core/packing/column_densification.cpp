@@ -147,9 +147,17 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   push.max_steps = kPushSteps;
   push.cancel = control.cancel;
   push.piston = dem::Piston{kTop, law.push_stress * area, column_mass, law.max_speed, travel};
-  push.on_check = [&](const dem::Simulation& now) {
+  // Progress: the piston's share of the travel, and once the grains carry nearly all of
+  // its load, the ratio's way down to the target on a log scale (a jammed column stops
+  // short of the goal and spends about half its steps there), never going back.
+  double shown = 0.0;
+  push.on_check = [&](const dem::Simulation& now, double ratio) {
     const double remaining = now.walls()[kTop].point.z() - goal;
-    if (control.progress) control.progress(std::clamp(1.0 - remaining / travel, 0.0, 1.0));
+    double done = std::clamp(1.0 - remaining / travel, 0.0, 1.0);
+    if (ratio > 0.0 && now.wallLoad(kTop) >= 0.9 * push.piston->load)
+      done = std::max(done, std::clamp(std::log(ratio) / std::log(kEquilibriumRatio), 0.0, 1.0));
+    shown = std::max(shown, done);
+    if (control.progress) control.progress(shown);
     if (control.live && now.stepCount() % kLiveEvery == 0) control.live(now.state());
   };
   const dem::EquilibriumResult pushed = dem::relaxToEquilibrium(sim, push);

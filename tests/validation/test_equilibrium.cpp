@@ -103,7 +103,12 @@ class TestEquilibrium : public QObject {
     target.max_steps = 200000;
     target.piston = Piston{1, load, 10 * mass(r), 1.0};
     int checks = 0;
-    target.on_check = [&](const Simulation&) { ++checks; };
+    double last_ratio = -1.0;
+    target.on_check = [&](const Simulation& now, double ratio) {
+      ++checks;
+      last_ratio = ratio;
+      QCOMPARE(ratio, now.unbalancedForceRatio());
+    };
     const EquilibriumResult done = relaxToEquilibrium(sim, target);
     QVERIFY(done.status.ok);
     QVERIFY2(done.reached, qPrintable(QString("ratio %1 after %2 steps, piston load %3 N")
@@ -112,6 +117,7 @@ class TestEquilibrium : public QObject {
                                           .arg(sim.wallLoad(1))));
     QVERIFY(!done.piston_stopped);
     QVERIFY(checks > 0);
+    QVERIFY(last_ratio >= 0.0);
     const double overlap = load / kn;
     const double z = sim.walls()[1].point.z();
     QVERIFY2(std::abs(z - (2 * r - 2 * overlap)) <= 1e-5 * 2 * overlap,
