@@ -85,7 +85,16 @@ EquilibriumResult relaxToEquilibrium(Simulation& sim, const EquilibriumTarget& t
     checkPiston(*target.piston, sim);
     piston.emplace(*target.piston, sim);
   }
-  const double interval = kSteerEvery * sim.dt();
+  constexpr double kDtGrow = 1.1, kDtShrink = 0.5;  // f_inc, f_dec
+  const double dt_start = sim.dt();
+  const double dt_max = std::max(target.max_dt, dt_start);
+  // However the run ends, the simulation gets its own step back.
+  struct RestoreTimeStep {
+    Simulation& sim;
+    double dt;
+    ~RestoreTimeStep() { sim.setTimeStep(dt); }
+  } restore{sim, dt_start};
+  double interval = kSteerEvery * sim.dt();
   EquilibriumResult out;
   double alpha = kAlphaStart;
   int positive = 0;
@@ -109,13 +118,18 @@ EquilibriumResult relaxToEquilibrium(Simulation& sim, const EquilibriumTarget& t
       if (power > 0.0) {
         sim.steerAlongForces(alpha);
         if (piston) piston->steer(sim, alpha);
-        if (++positive > kPositiveBefore) alpha *= kAlphaShrink;
+        if (++positive > kPositiveBefore) {
+          alpha *= kAlphaShrink;
+          if (sim.dt() < dt_max) sim.setTimeStep(std::min(dt_max, kDtGrow * sim.dt()));
+        }
       } else {
         sim.stopParticles();
         if (piston) piston->stop();
         alpha = kAlphaStart;
         positive = 0;
+        if (sim.dt() > dt_start) sim.setTimeStep(std::max(dt_start, kDtShrink * sim.dt()));
       }
+      interval = kSteerEvery * sim.dt();
       if (piston && !piston->advance(sim, interval)) out.piston_stopped = true;
     }
     out.unbalanced_force = sim.unbalancedForceRatio();

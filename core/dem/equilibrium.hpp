@@ -37,6 +37,10 @@ struct EquilibriumTarget {
   /// If > 0, also done as soon as the elastic energy (Simulation::elasticEnergy) is at or
   /// below this (J): for unloading, where what counts is that the overlaps are gone.
   double elastic_energy = 0.0;
+  /// If above the simulation's step (s): FIRE's adaptive step, grown by 10 % per update
+  /// while the forces do work, up to this, and halved whenever they stop doing it. The
+  /// simulation's own step is restored at the end.
+  double max_dt = 0.0;
   std::int64_t max_steps = 20000;             ///< Safety net (steps).
   const std::atomic<bool>* cancel = nullptr;  ///< Checked every few dozen steps.
   std::optional<Piston> piston;               ///< None: walls move as they are set.

@@ -392,7 +392,6 @@ void Simulation::computeForcesFor() {
     const double m_eff = pair_m_eff_[kk];
     const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
                                                             pair_gn_[kk], pp, dt, shear_[kk]);
-    const Vec3 tangential = c.force - c.fn * normal;
     pair_result_[kk].force = c.force;
     Vec3 rolling_moment = Vec3::Zero();
     if (Rolling && pp.beta > 0.0) {
@@ -401,7 +400,8 @@ void Simulation::computeForcesFor() {
                                      c.fn, pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
     }
     // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
-    pair_result_[kk].lever = normal.cross(tangential);
+    // Without friction there is no tangential force: the lever stays zero, as set.
+    if constexpr (Friction) pair_result_[kk].lever = normal.cross(c.force - c.fn * normal);
     if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
     pair_fn_[kk] = c.fn;
     pair_overlap_[kk] = overlap;
@@ -418,12 +418,12 @@ void Simulation::computeForcesFor() {
       if (code >= 0) {
         const PairResult& r = pair_result_[static_cast<std::size_t>(code)];
         f += r.force;
-        t -= p_.radius[i] * r.lever;
+        if (Friction) t -= p_.radius[i] * r.lever;
         if (Rolling) t += pair_rolling_moment_[static_cast<std::size_t>(code)];
       } else {
         const PairResult& r = pair_result_[static_cast<std::size_t>(~code)];
         f -= r.force;
-        t -= p_.radius[i] * r.lever;
+        if (Friction) t -= p_.radius[i] * r.lever;
         if (Rolling) t -= pair_rolling_moment_[static_cast<std::size_t>(~code)];
       }
     }
@@ -451,7 +451,7 @@ void Simulation::computeForcesFor() {
       const ContactForce c = linearContact<Friction, Damping>(
           normal, overlap, v_rel, mass_[i], wall_gn_[i], wp, dt, wall_shear_[slot]);
       f += c.force;
-      t += arm.cross(c.force - c.fn * normal);
+      if (Friction) t += arm.cross(c.force - c.fn * normal);
       if (Rolling && wp.beta > 0.0) {
         t += rollingMoment(normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
                            wp.eta * wp.mu, dt, wall_rolling_[slot]);
@@ -495,6 +495,13 @@ void Simulation::computeForcesFor() {
       wall_damping_[w] += t.damping;
     }
   }
+}
+
+void Simulation::setTimeStep(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    throw InputError::field("time step", formatShort(dt), "must be > 0 s");
+  }
+  settings_.dt = dt;
 }
 
 StepStatus Simulation::step(std::int64_t count) {

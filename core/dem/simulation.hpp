@@ -119,6 +119,9 @@ class Simulation {
   double time() const { return time_; }  ///< s
   std::int64_t stepCount() const { return steps_; }
   double dt() const { return settings_.dt; }  ///< s
+  /// Changes the time step for the following steps (s, > 0; for minimisers, which adapt
+  /// it). The caller answers for its stability. Throws InputError otherwise.
+  void setTimeStep(double dt);
   /// Translational plus rotational kinetic energy (J).
   double kineticEnergy() const;
   /// Energy stored in the normal and tangential springs (J).

@@ -21,7 +21,8 @@ struct Relaxation {
   double push_stress = 0.0;     // Pa: the top wall's load while pushing
   double release_stress = 0.0;  // Pa: its load while the grains come to rest
   double max_speed = 0.0;       // m/s
-  double dt = 0.0;              // s
+  double dt = 0.0;              // s: FIRE's starting step
+  double max_dt = 0.0;          // s: the longest step FIRE may grow to
 };
 
 Relaxation relaxationFor(const ParticleSet& ps) {
@@ -47,6 +48,10 @@ Relaxation relaxationFor(const ParticleSet& ps) {
   // larger step, but lightens the coarse grains that touch many fines, and made wide
   // gradings unstable (energy growing within 20 steps for WG Cu 3.5).
   r.dt = 0.2 * std::sqrt(m_min / r.kn);
+  // FIRE grows the step while the grains run downhill and halves it when they overshoot.
+  // A fixed 0.3 sqrt(m/k) takes as few steps, but 0.4 already leaves a few grains
+  // rattling with no end (docs/benchmarks.md); 1.5 times the start, adapted, is safe.
+  r.max_dt = 1.5 * r.dt;
   return r;
 }
 
@@ -145,6 +150,7 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   dem::EquilibriumTarget push;
   push.unbalanced_force = kEquilibriumRatio;
   push.max_steps = kPushSteps;
+  push.max_dt = law.max_dt;
   push.cancel = control.cancel;
   push.piston = dem::Piston{kTop, law.push_stress * area, column_mass, law.max_speed, travel};
   // Progress: the piston's share of the travel, and once the grains carry nearly all of
@@ -186,6 +192,7 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   const double pushed_energy = sim.elasticEnergy();
   release.elastic_energy = kReleasedEnergy * pushed_energy;
   release.max_steps = kReleaseSteps;
+  release.max_dt = law.max_dt;
   release.cancel = control.cancel;
   if (out.jammed) {
     release.piston = dem::Piston{kTop, law.release_stress * area, column_mass, law.max_speed};

@@ -40,7 +40,8 @@ class TestPresets : public QObject {
         loadScene(std::string(SOILFABRIC_SOURCE_DIR) + "/resources/scenes/default.json");
     QCOMPARE(scene.gsd.points.size(), std::size_t{4});
     const GsdReport r = makeGsdReport(scene.gsd, scene.specimen);
-    QVERIFY(r.list.total_count > 0);
+    // Issue 5's end-to-end benchmark is the default scene with at least 10,000 grains.
+    QVERIFY2(r.list.total_count >= 10000, qPrintable(QString::number(r.list.total_count)));
   }
 
   void cylinderSceneIsTheDefaultInACylinder() {

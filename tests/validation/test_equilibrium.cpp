@@ -2,6 +2,7 @@
 // uses: the power of the forces, steering velocities along them, stopping the particles.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.hpp"
@@ -196,6 +197,70 @@ class TestEquilibrium : public QObject {
     QCOMPARE(sim.kineticEnergy(), 0.0);
     const double overlap = r - 0.5 * gap;
     QVERIFY(std::abs(sim.wallLoad(0) - kn * overlap) < 1e-5 * kn * overlap);
+  }
+
+  void adaptiveStepGrowsDownhillAndIsRestored() {
+    // The piston above, started two radii above the sphere: it falls onto it and ends
+    // 2 F / kn below the sphere's top. With FIRE's adaptive step (max_dt four times the
+    // engine's) it ends there in fewer steps, the step grown during the fall, and the
+    // engine's step is given back.
+    const double r = 1e-3, kn = 1e5, load = 1.0;
+    const double dt = 0.05 * std::sqrt(mass(r) / kn);
+    struct Run {
+      EquilibriumResult result;
+      double longest = 0.0;    // the longest step seen at a check (s)
+      double dt_after = 0.0;   // the engine's step afterwards (s)
+      double piston = 0.0;     // where the piston ended (m)
+      bool within_max = true;  // no step above max_dt
+    };
+    const auto press = [&](double max_dt) {
+      Simulation sim(oneSphere(Vec3(0, 0, r), r),
+                     {plane(Vec3::Zero(), Vec3::UnitZ()), plane(Vec3(0, 0, 4 * r), -Vec3::UnitZ())},
+                     frictionless(kn, dt));
+      Run run;
+      EquilibriumTarget target;
+      target.unbalanced_force = 1e-6;
+      target.max_steps = 200000;
+      target.max_dt = max_dt;
+      target.piston = Piston{1, load, 10 * mass(r), 1.0};
+      target.on_check = [&](const Simulation& now, double) {
+        run.longest = std::max(run.longest, now.dt());
+        run.within_max = run.within_max && now.dt() <= std::max(dt, max_dt) * (1 + 1e-12);
+      };
+      run.result = relaxToEquilibrium(sim, target);
+      run.dt_after = sim.dt();
+      run.piston = sim.walls()[1].point.z();
+      return run;
+    };
+    const Run fixed = press(0.0), adaptive = press(4 * dt);
+    const double expected = 2 * r - 2 * load / kn;
+    for (const Run& run : {fixed, adaptive}) {
+      QVERIFY(run.result.reached);
+      QCOMPARE(run.dt_after, dt);
+      QVERIFY(run.within_max);
+      QVERIFY2(std::abs(run.piston - expected) <= 1e-5 * 2 * load / kn,
+               qPrintable(QString("%1 m, expected %2 m").arg(run.piston).arg(expected)));
+    }
+    QCOMPARE(fixed.longest, dt);
+    QVERIFY2(adaptive.longest > 2 * dt, qPrintable(QString::number(adaptive.longest / dt)));
+    QVERIFY2(
+        adaptive.result.steps < fixed.result.steps,
+        qPrintable(
+            QString("%1 against %2 steps").arg(adaptive.result.steps).arg(fixed.result.steps)));
+  }
+
+  void timeStepMustBePositive() {
+    Simulation sim(oneSphere(Vec3::Zero(), 1e-3), {}, frictionless(1e5, 1e-7));
+    for (double bad : {0.0, -1e-7, std::nan("")}) {
+      try {
+        sim.setTimeStep(bad);
+        QFAIL("accepted a bad time step");
+      } catch (const InputError& e) {
+        QVERIFY(QString(e.what()).contains("time step"));
+      }
+    }
+    sim.setTimeStep(2e-7);
+    QCOMPARE(sim.dt(), 2e-7);
   }
 
   void stepLimitIsASafetyNet() {
