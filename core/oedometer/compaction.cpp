@@ -24,7 +24,44 @@ constexpr std::int64_t kCheckEvery = kSettlingCheckEvery;
 // The cancel flag is polled this often (steps): a stop from the GUI takes effect within a
 // few tens of milliseconds even for large specimens.
 constexpr std::int64_t kCancelEvery = 50;
-constexpr auto kProgressInterval = std::chrono::milliseconds(50);
+
+// How far a run is, for progress bars and ETAs: the larger of the time limit's share used
+// and the stages' way to settling. Within a stage whose stress is held, the slower of the
+// kinetic energy's way down from the stage's peak to its limit and the unbalanced force
+// ratio's way down from 1 to its limit, both on log scales. It never goes back. (By time
+// alone, the default scene showed 1 % and an ETA of 25 minutes when it settled.)
+class ProgressEstimate {
+ public:
+  ProgressEstimate(int stages, double kinetic_limit, std::optional<double> ratio_limit)
+      : stages_(stages), kinetic_limit_(kinetic_limit), ratio_limit_(ratio_limit) {}
+
+  void startStage() { peak_kinetic_ = 0.0; }
+
+  double update(double time_fraction, int stage, bool stress_held, double kinetic, double ratio) {
+    peak_kinetic_ = std::max(peak_kinetic_, kinetic);
+    double within = 0.0;
+    if (stress_held) {
+      within = logShare(kinetic, peak_kinetic_, kinetic_limit_);
+      if (ratio_limit_) within = std::min(within, logShare(ratio, 1.0, *ratio_limit_));
+    }
+    shown_ = std::max({shown_, time_fraction, (stage + within) / stages_});
+    return std::min(shown_, 1.0);
+  }
+
+ private:
+  // The share of the way from `from` down to `to` that `value` has come, on a log scale.
+  static double logShare(double value, double from, double to) {
+    if (value <= to) return 1.0;
+    if (!(from > to) || value >= from) return 0.0;
+    return std::log(from / value) / std::log(from / to);
+  }
+
+  int stages_;
+  double kinetic_limit_;
+  std::optional<double> ratio_limit_;
+  double peak_kinetic_ = 0.0;
+  double shown_ = 0.0;
+};
 
 // The cell's geometry and the measures taken from it.
 class Cell {
@@ -165,8 +202,11 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   const std::vector<double> levels = o.stressLevels();
   int stage = from != nullptr ? from->stage : 0;
   bool holding = from != nullptr && from->holding;  // velocity mode: target reached, piston stopped
+  ProgressEstimate estimate(static_cast<int>(levels.size()), scene.stop.kinetic_energy,
+                            scene.stop.unbalanced_force);
   const auto startStage = [&] {
     holding = false;
+    estimate.startStage();
     const Vec3 inward = sim.walls()[cell.piston()].normal;
     if (o.mode == PistonMode::Stress) {
       sim.setWallServo(cell.piston(), {levels[static_cast<std::size_t>(stage)] * cell.pistonArea(),
@@ -224,8 +264,8 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     const double piston = cell.stress(sim, cell.piston());
     const double kinetic = sim.kineticEnergy();
     const bool calm = kinetic < scene.stop.kinetic_energy;
-    const bool balanced =
-        !scene.stop.unbalanced_force || sim.unbalancedForceRatio() < *scene.stop.unbalanced_force;
+    const double ratio = scene.stop.unbalanced_force ? sim.unbalancedForceRatio() : 0.0;
+    const bool balanced = !scene.stop.unbalanced_force || ratio < *scene.stop.unbalanced_force;
     if (o.mode == PistonMode::Velocity && !holding && piston >= target) {
       sim.setWallVelocity(cell.piston(), Vec3::Zero());
       holding = true;
@@ -233,6 +273,10 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     const bool stress_held =
         o.mode == PistonMode::Stress ? std::abs(piston - target) <= o.tolerance * target : holding;
     settled_checks = stress_held && calm && balanced ? settled_checks + 1 : 0;
+    const double done =
+        estimate.update(static_cast<double>(sim.stepCount()) /
+                            static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
+                        stage, stress_held, kinetic, ratio);
     if (settled_checks >= kSettledChecks) {
       settled_checks = 0;
       if (static_cast<std::size_t>(stage) + 1 < levels.size()) {
@@ -245,10 +289,9 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
             formatShort(piston) + " Pa within " + formatShort(100 * o.tolerance) + " % of " +
             formatShort(target) + " Pa, kinetic energy " + formatShort(kinetic) + " J below " +
             formatShort(scene.stop.kinetic_energy) + " J" +
-            (scene.stop.unbalanced_force
-                 ? " and unbalanced force ratio " + formatShort(sim.unbalancedForceRatio()) +
-                       " below " + formatShort(*scene.stop.unbalanced_force)
-                 : std::string());
+            (scene.stop.unbalanced_force ? " and unbalanced force ratio " + formatShort(ratio) +
+                                               " below " + formatShort(*scene.stop.unbalanced_force)
+                                         : std::string());
         ended = true;
       }
     }
@@ -257,13 +300,12 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
                           result.series, frames.frames, frames.outputs_per_frame});
     }
     const auto now = std::chrono::steady_clock::now();
-    if ((control.progress || control.live) && (ended || now - last_progress >= kProgressInterval)) {
+    if ((control.progress || control.live) &&
+        (ended || now - last_progress >= control.progress_every)) {
       last_progress = now;
       if (control.progress) {
-        control.progress({static_cast<double>(sim.stepCount()) /
-                              static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
-                          sim.time(), stage, static_cast<int>(levels.size()), piston, target,
-                          kinetic,
+        control.progress({ended && result.end == CompactionEnd::Settled ? 1.0 : done, sim.time(),
+                          stage, static_cast<int>(levels.size()), piston, target, kinetic,
                           (cell.initialHeight() - cell.height(sim)) / cell.initialHeight()});
       }
       if (control.live) control.live(sim);

@@ -9,6 +9,7 @@
 /// last stage, or at the time limit (time.t_end or time.steps) as a safety net.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -43,7 +44,10 @@ const char* compactionEndName(CompactionEnd end);  ///< "settled", "time-limit",
 
 /// What the caller sees while it runs.
 struct CompactionProgress {
-  double fraction = 0.0;         ///< Of the time limit (-): an upper bound on the work left.
+  /// How far the run is (-, 0 to 1, never going back): the larger of the time limit's
+  /// share used and the stages' way to settling (see the compaction's ProgressEstimate).
+  /// A run that settles reaches 1 long before its time limit.
+  double fraction = 0.0;
   double time = 0.0;             ///< s
   int stage = 0;                 ///< Current stage, from 0.
   int stages = 1;                ///< Number of stages.
@@ -69,12 +73,13 @@ struct CompactionCheckpoint {
 };
 
 struct CompactionControl {
-  /// Called every few hundred steps (never more often than every 50 ms of wall-clock).
+  /// Called at settling checks (every few hundred steps), at most once per
+  /// `progress_every` of wall-clock time, and at the end.
   std::function<void(const CompactionProgress&)> progress;
+  std::chrono::milliseconds progress_every{50};
   /// Called at every output time with the running simulation (for frames, traces).
   std::function<void(const dem::Simulation&)> output;
-  /// Called with the progress (never more often than every 50 ms) with the running
-  /// simulation, for live views.
+  /// Called with the progress (as often) with the running simulation, for live views.
   std::function<void(const dem::Simulation&)> live;
   const std::atomic<bool>* cancel = nullptr;  ///< Checked every few hundred steps.
   /// Asked at every settling check whether to take a checkpoint now (for example, when

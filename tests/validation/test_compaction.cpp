@@ -3,7 +3,9 @@
 // identical results on a rerun, and the frames it records.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "common/error.hpp"
 #include "oedometer/compaction.hpp"
@@ -82,6 +84,32 @@ class TestCompaction : public QObject {
     QCOMPARE(r.series.stage.back(), 1.0);
     for (std::size_t k = 1; k < r.series.stage.size(); ++k)
       QVERIFY(r.series.stage[k] >= r.series.stage[k - 1]);
+  }
+
+  void progressFollowsSettlingNotTheTimeLimit() {
+    // Two stages that settle in a small share of the time limit: the progress never goes
+    // back, is past half once the second stage runs, ends at 1, and runs well ahead of the
+    // time used (by time alone it would end near r.steps / total steps).
+    Scene scene = oedometerScene();
+    scene.oedometer->stages = {5e3, 2e4};
+    std::vector<CompactionProgress> seen;
+    CompactionControl control;
+    control.progress = [&](const CompactionProgress& p) { seen.push_back(p); };
+    control.progress_every = std::chrono::milliseconds(0);  // at every check
+    const CompactionResult r = compact(cubicStack(), scene, control);
+    QVERIFY2(r.end == CompactionEnd::Settled, r.end_reason.c_str());
+    QVERIFY(seen.size() >= 2);
+    for (std::size_t k = 1; k < seen.size(); ++k) {
+      QVERIFY(seen[k].fraction >= seen[k - 1].fraction);
+      QVERIFY(seen[k].fraction <= 1.0);
+      if (seen[k].stage == 1) QVERIFY2(seen[k].fraction >= 0.5, qPrintable(QString::number(k)));
+    }
+    QCOMPARE(seen.back().fraction, 1.0);
+    const double time_share = r.series.time.back() / scene.time.t_end;
+    QVERIFY2(time_share < 0.5, qPrintable(QString::number(time_share)));
+    QVERIFY(std::any_of(seen.begin(), seen.end(), [&](const CompactionProgress& p) {
+      return p.fraction > p.time / scene.time.t_end + 0.25 && p.fraction < 1.0;
+    }));
   }
 
   void velocityPistonStopsAtTheStress() {
