@@ -154,14 +154,20 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   push.cancel = control.cancel;
   push.piston = dem::Piston{kTop, law.push_stress * area, column_mass, law.max_speed, travel};
   // Progress: the piston's share of the travel, and once the grains carry nearly all of
-  // its load, the ratio's way down to the target on a log scale (a jammed column stops
-  // short of the goal and spends about half its steps there), never going back.
+  // its load, the way of both equilibrium measures (the unbalanced force ratio and the
+  // piston's load error) down to the target on a log scale, the slower of the two (a
+  // jammed column stops short of the goal and spends about half its steps there; by the
+  // ratio alone the bar stood at 100 % for the last sixth of the run), never going back.
+  const auto logShare = [](double x) {
+    return x <= 0.0 ? 1.0 : std::clamp(std::log(x) / std::log(kEquilibriumRatio), 0.0, 1.0);
+  };
   double shown = 0.0;
   push.on_check = [&](const dem::Simulation& now, double ratio) {
     const double remaining = now.walls()[kTop].point.z() - goal;
     double done = std::clamp(1.0 - remaining / travel, 0.0, 1.0);
-    if (ratio > 0.0 && now.wallLoad(kTop) >= 0.9 * push.piston->load)
-      done = std::max(done, std::clamp(std::log(ratio) / std::log(kEquilibriumRatio), 0.0, 1.0));
+    const double load_error = std::abs(1.0 - now.wallLoad(kTop) / push.piston->load);
+    if (ratio > 0.0 && load_error <= 0.1)
+      done = std::max(done, std::min(logShare(ratio), logShare(load_error)));
     shown = std::max(shown, done);
     if (control.progress) control.progress(shown);
     if (control.live && now.stepCount() % kLiveEvery == 0) control.live(now.state());
