@@ -84,7 +84,8 @@ std::vector<std::string> writeStudyFigures(const std::vector<study::CaseSummary>
       if (chart.categories.empty()) {
         for (double d : c.interval_d) {
           char text[16];
-          std::snprintf(text, sizeof text, "%.2g", 1e3 * d);
+          // Three digits: neighbouring intervals of a narrow grading differ in the third.
+          std::snprintf(text, sizeof text, "%.3g", 1e3 * d);
           chart.categories.push_back(text);
         }
       }
