@@ -94,7 +94,6 @@ EquilibriumResult relaxToEquilibrium(Simulation& sim, const EquilibriumTarget& t
     double dt;
     ~RestoreTimeStep() { sim.setTimeStep(dt); }
   } restore{sim, dt_start};
-  double interval = kSteerEvery * sim.dt();
   EquilibriumResult out;
   double alpha = kAlphaStart;
   int positive = 0;
@@ -104,7 +103,7 @@ EquilibriumResult relaxToEquilibrium(Simulation& sim, const EquilibriumTarget& t
            (target.elastic_energy > 0.0 && sim.elasticEnergy() <= target.elastic_energy);
   };
   out.unbalanced_force = sim.unbalancedForceRatio();
-  if (piston && !piston->advance(sim, interval)) out.piston_stopped = true;
+  if (piston && !piston->advance(sim, kSteerEvery * sim.dt())) out.piston_stopped = true;
   while (out.steps < target.max_steps && !out.piston_stopped) {
     if (done()) {
       out.reached = true;
@@ -129,8 +128,7 @@ EquilibriumResult relaxToEquilibrium(Simulation& sim, const EquilibriumTarget& t
         positive = 0;
         if (sim.dt() > dt_start) sim.setTimeStep(std::max(dt_start, kDtShrink * sim.dt()));
       }
-      interval = kSteerEvery * sim.dt();
-      if (piston && !piston->advance(sim, interval)) out.piston_stopped = true;
+      if (piston && !piston->advance(sim, kSteerEvery * sim.dt())) out.piston_stopped = true;
     }
     out.unbalanced_force = sim.unbalancedForceRatio();
     if (target.on_check) target.on_check(sim, out.unbalanced_force);

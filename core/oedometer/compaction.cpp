@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "common/error.hpp"
+#include "common/log_progress.hpp"
 #include "common/number_format.hpp"
 #include "dem/container_walls.hpp"
 #include "dem/scene_settings.hpp"
@@ -41,21 +42,14 @@ class ProgressEstimate {
     peak_kinetic_ = std::max(peak_kinetic_, kinetic);
     double within = 0.0;
     if (stress_held) {
-      within = logShare(kinetic, peak_kinetic_, kinetic_limit_);
-      if (ratio_limit_) within = std::min(within, logShare(ratio, 1.0, *ratio_limit_));
+      within = logProgress(kinetic, peak_kinetic_, kinetic_limit_);
+      if (ratio_limit_) within = std::min(within, logProgress(ratio, 1.0, *ratio_limit_));
     }
     shown_ = std::max({shown_, time_fraction, (stage + within) / stages_});
     return std::min(shown_, 1.0);
   }
 
  private:
-  // The share of the way from `from` down to `to` that `value` has come, on a log scale.
-  static double logShare(double value, double from, double to) {
-    if (value <= to) return 1.0;
-    if (!(from > to) || value >= from) return 0.0;
-    return std::log(from / value) / std::log(from / to);
-  }
-
   int stages_;
   double kinetic_limit_;
   std::optional<double> ratio_limit_;

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "common/error.hpp"
+#include "common/log_progress.hpp"
 #include "dem/container_walls.hpp"
 #include "dem/equilibrium.hpp"
 #include "dem/simulation.hpp"
@@ -158,16 +159,14 @@ ColumnDensification densifyColumn(ParticleSet& ps, const Container& container,
   // piston's load error) down to the target on a log scale, the slower of the two (a
   // jammed column stops short of the goal and spends about half its steps there; by the
   // ratio alone the bar stood at 100 % for the last sixth of the run), never going back.
-  const auto logShare = [](double x) {
-    return x <= 0.0 ? 1.0 : std::clamp(std::log(x) / std::log(kEquilibriumRatio), 0.0, 1.0);
-  };
   double shown = 0.0;
   push.on_check = [&](const dem::Simulation& now, double ratio) {
     const double remaining = now.walls()[kTop].point.z() - goal;
     double done = std::clamp(1.0 - remaining / travel, 0.0, 1.0);
     const double load_error = std::abs(1.0 - now.wallLoad(kTop) / push.piston->load);
     if (ratio > 0.0 && load_error <= 0.1)
-      done = std::max(done, std::min(logShare(ratio), logShare(load_error)));
+      done = std::max(done, std::min(logProgress(ratio, 1.0, kEquilibriumRatio),
+                                     logProgress(load_error, 1.0, kEquilibriumRatio)));
     shown = std::max(shown, done);
     if (control.progress) control.progress(shown);
     if (control.live && now.stepCount() % kLiveEvery == 0) control.live(now.state());
