@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <omp.h>
+
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "dem/rolling_resistance.hpp"
@@ -360,7 +362,18 @@ void Simulation::computeForcesFor() {
   const double dt = settings_.dt;
   const ContactParameters& pp = settings_.particle;
   const auto m = static_cast<std::int64_t>(pairs_.size());
-#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  // On one thread the pair loop adds each pair's force to both particles at once
+  // (Newton's third law), which saves the particle loop's gather. The pairs are taken in
+  // list order, the order in which the gather visits a particle's pairs, so the sums are
+  // bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
+  const bool scatter = n <= kParallelFrom || omp_get_max_threads() == 1;
+  if (scatter) {
+    for (std::size_t i = 0; i < n; ++i) {
+      force_[i] = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero());
+      torque_[i].setZero();
+    }
+  }
+#pragma omp parallel for schedule(static) if (n > kParallelFrom && !scatter)
   for (std::int64_t k = 0; k < m; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     const auto i = static_cast<std::size_t>(pairs_[kk].i),
@@ -405,15 +418,28 @@ void Simulation::computeForcesFor() {
     if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
     pair_fn_[kk] = c.fn;
     pair_overlap_[kk] = overlap;
+    if (scatter) {
+      const PairResult& r = pair_result_[kk];
+      force_[i] += r.force;
+      if (Friction) torque_[i] -= p_.radius[i] * r.lever;
+      if (Rolling) torque_[i] += rolling_moment;
+      force_[j] -= r.force;
+      if (Friction) torque_[j] -= p_.radius[j] * r.lever;
+      if (Rolling) torque_[j] -= rolling_moment;
+    }
   }
   const ContactParameters& wp = settings_.wall;
   const std::size_t walls = walls_.size();
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    Vec3 f = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero()), t = Vec3::Zero();
-    // Fixed order: the pairs of i as listed, then the walls.
-    for (std::int32_t e = incidence_offset_[i]; e < incidence_offset_[i + 1]; ++e) {
+    Vec3 f = scatter   ? force_[i]
+             : Gravity ? Vec3(mass_[i] * settings_.gravity)
+                       : Vec3(Vec3::Zero());
+    Vec3 t = scatter ? torque_[i] : Vec3(Vec3::Zero());
+    // Fixed order: the pairs of i as listed (added above when scattering), then the walls.
+    for (std::int32_t e = scatter ? incidence_offset_[i + 1] : incidence_offset_[i];
+         e < incidence_offset_[i + 1]; ++e) {
       const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
       if (code >= 0) {
         const PairResult& r = pair_result_[static_cast<std::size_t>(code)];
