@@ -329,6 +329,11 @@ LammpsExport exportLammps(const ResultFile& specimen, const Scene& scene, const 
   if (o.mode == PistonMode::Velocity && !o.velocity) {
     throw InputError::field("oedometer.velocity", "null", "is required in velocity mode");
   }
+  if (o.loading == Loading::QuasiStatic) {
+    throw InputError::field("oedometer.loading", "\"quasi-static\"",
+                            "must be \"dynamic\" to export: the deck has the servo, not "
+                            "SoilFabric's FIRE loading");
+  }
   if (scene.specimen.container.shape() != Container::Shape::Box) {
     throw InputError::field("specimen.container", scene.specimen.container.describe(),
                             "must be a box to export: the deck's cell is six wall/gran planes "

@@ -11,6 +11,7 @@
 #include "common/log_progress.hpp"
 #include "common/number_format.hpp"
 #include "dem/container_walls.hpp"
+#include "dem/equilibrium.hpp"
 #include "dem/scene_settings.hpp"
 #include "dem/time_step.hpp"
 
@@ -25,6 +26,9 @@ constexpr std::int64_t kCheckEvery = kSettlingCheckEvery;
 // The cancel flag is polled this often (steps): a stop from the GUI takes effect within a
 // few tens of milliseconds even for large specimens.
 constexpr std::int64_t kCancelEvery = 50;
+// Quasi-static loading ends at this unbalanced force ratio with the piston's load within
+// this fraction of the stage's: the densification's equilibrium (packing/column_densification).
+constexpr double kQuasiStaticRatio = 0.01;
 
 // How far a run is, for progress bars and ETAs: the larger of the time limit's share used
 // and the stages' way to settling. Within a stage whose stress is held, the slower of the
@@ -198,18 +202,59 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   bool holding = from != nullptr && from->holding;  // velocity mode: target reached, piston stopped
   ProgressEstimate estimate(static_cast<int>(levels.size()), scene.stop.kinetic_energy,
                             scene.stop.unbalanced_force);
+  CompactionResult result;
+  auto last_progress = std::chrono::steady_clock::now();
+  const auto reportProgress = [&](double done, double target) {
+    if (control.progress) {
+      control.progress({done, sim.time(), stage, static_cast<int>(levels.size()),
+                        cell.stress(sim, cell.piston()), target, sim.kineticEnergy(),
+                        (cell.initialHeight() - cell.height(sim)) / cell.initialHeight()});
+    }
+    if (control.live) control.live(sim);
+  };
+  // Quasi-static loading: FIRE moves the grains and the piston, a free wall pressed with
+  // the stage's load and as heavy as the specimen, as one minimisation until they carry
+  // that load in static equilibrium (the densification's criterion); the servo then
+  // holds it while the scene's own dynamics settle. Returns false if cancelled.
+  const auto loadQuasiStatically = [&](double target) {
+    double specimen_mass = 0.0;
+    for (std::size_t i = 0; i < specimen.size(); ++i) specimen_mass += specimen.mass(i);
+    dem::EquilibriumTarget minimise;
+    minimise.unbalanced_force = kQuasiStaticRatio;
+    minimise.max_steps = std::max<std::int64_t>(0, length.steps - sim.stepCount());
+    minimise.cancel = control.cancel;
+    minimise.piston =
+        dem::Piston{cell.piston(), target * cell.pistonArea(), specimen_mass, o.max_velocity};
+    minimise.on_check = [&](const dem::Simulation& now, double ratio) {
+      const auto wall_now = std::chrono::steady_clock::now();
+      if (wall_now - last_progress < control.progress_every) return;
+      last_progress = wall_now;
+      const double piston = cell.stress(now, cell.piston());
+      reportProgress(
+          estimate.update(static_cast<double>(now.stepCount()) /
+                              static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
+                          stage, std::abs(piston - target) <= o.tolerance * target,
+                          now.kineticEnergy(), ratio),
+          target);
+    };
+    const dem::EquilibriumResult loaded = dem::relaxToEquilibrium(sim, minimise);
+    if (!loaded.status.ok) throw Error("compaction stopped: " + loaded.status.message);
+    result.quasi_static_steps += loaded.steps;
+    return !loaded.cancelled;
+  };
   const auto startStage = [&] {
     holding = false;
     estimate.startStage();
     const Vec3 inward = sim.walls()[cell.piston()].normal;
     if (o.mode == PistonMode::Stress) {
-      sim.setWallServo(cell.piston(), {levels[static_cast<std::size_t>(stage)] * cell.pistonArea(),
-                                       o.servo_gain, o.max_velocity});
+      const double target = levels[static_cast<std::size_t>(stage)];
+      if (o.loading == Loading::QuasiStatic && !loadQuasiStatically(target)) return false;
+      sim.setWallServo(cell.piston(), {target * cell.pistonArea(), o.servo_gain, o.max_velocity});
     } else {
       sim.setWallVelocity(cell.piston(), *o.velocity * inward);
     }
+    return true;
   };
-  CompactionResult result;
   result.dt = step.dt;
   result.dt_automatic = step.automatic;
   result.stable_limit = step.stable_limit;
@@ -222,18 +267,36 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
       frames.add(recordFrame(sim.time(), sim.state(), sim.contacts()));
     if (control.output) control.output(sim);
   };
-  if (from == nullptr) {
-    startStage();
-    sampleNow();
-  } else {
-    result.series = from->series;
-  }
-
-  auto last_progress = std::chrono::steady_clock::now();
   std::int64_t next_output = from != nullptr ? from->next_output : length.output_every;
   bool ended = false;
   int settled_checks = from != nullptr ? from->settled_checks : 0;
   std::int64_t next_check = from != nullptr ? from->next_check : kCheckEvery;
+  const auto cancelled = [&] {
+    result.end = CompactionEnd::Cancelled;
+    result.end_reason = "cancelled at t = " + formatShort(sim.time()) + " s";
+    ended = true;
+  };
+  // A stage begun: after a quasi-static loading, a sample of its end, and the output and
+  // check schedule carried on from where the minimisation stopped.
+  const auto beginStage = [&] {
+    const std::int64_t before = sim.stepCount();
+    if (!startStage()) {
+      cancelled();
+      return;
+    }
+    if (sim.stepCount() == before) return;
+    sampleNow();
+    const std::int64_t every = length.output_every;
+    next_output = (sim.stepCount() / every + 1) * every;
+    next_check = sim.stepCount() + kCheckEvery;
+  };
+  if (from == nullptr) {
+    sampleNow();
+    beginStage();
+  } else {
+    result.series = from->series;
+  }
+
   while (!ended && sim.stepCount() < length.steps) {
     const std::int64_t chunk =
         std::min({kCancelEvery, length.steps - sim.stepCount(), next_output - sim.stepCount(),
@@ -245,9 +308,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
       next_output += length.output_every;
     }
     if (control.cancel != nullptr && control.cancel->load()) {
-      result.end = CompactionEnd::Cancelled;
-      result.end_reason = "cancelled at t = " + formatShort(sim.time()) + " s";
-      ended = true;
+      cancelled();
       break;
     }
     // Settling checks (and the piston of velocity mode) every kCheckEvery steps.
@@ -275,7 +336,8 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
       settled_checks = 0;
       if (static_cast<std::size_t>(stage) + 1 < levels.size()) {
         ++stage;
-        startStage();
+        beginStage();
+        if (ended) break;
       } else {
         result.end = CompactionEnd::Settled;
         result.end_reason =
@@ -297,12 +359,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     if ((control.progress || control.live) &&
         (ended || now - last_progress >= control.progress_every)) {
       last_progress = now;
-      if (control.progress) {
-        control.progress({ended && result.end == CompactionEnd::Settled ? 1.0 : done, sim.time(),
-                          stage, static_cast<int>(levels.size()), piston, target, kinetic,
-                          (cell.initialHeight() - cell.height(sim)) / cell.initialHeight()});
-      }
-      if (control.live) control.live(sim);
+      reportProgress(ended && result.end == CompactionEnd::Settled ? 1.0 : done, target);
     }
   }
   if (!ended) {
@@ -314,6 +371,10 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
                         std::to_string(stage + 1) + " of " + std::to_string(levels.size()) +
                         "), kinetic energy " + formatShort(sim.kineticEnergy()) + " J (limit " +
                         formatShort(scene.stop.kinetic_energy) + " J)";
+  }
+  if (result.quasi_static_steps > 0) {
+    result.end_reason += "; " + std::to_string(result.quasi_static_steps) + " of the " +
+                         std::to_string(sim.stepCount()) + " steps were quasi-static loading";
   }
   if (result.series.time.back() != sim.time()) {
     appendSample(result.series, sim, cell, stage, specimen.size());

@@ -102,6 +102,9 @@ struct CompactionResult {
   bool dt_automatic = true;   ///< Whether it came from time.dt "auto".
   double stable_limit = 0.0;  ///< sqrt(2 m_min / k_max) (s).
   std::int64_t steps = 0;     ///< Steps run.
+  /// Of them, steps of quasi-static loading (oedometer.loading), FIRE's rather than the
+  /// scene's dynamics; 0 for dynamic loading.
+  std::int64_t quasi_static_steps = 0;
 };
 
 /// Compacts `specimen` (a packed specimen, centred on the origin) in the oedometer of

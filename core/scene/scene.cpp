@@ -15,5 +15,6 @@ const char* arrangementName(Arrangement a) {
 const char* fillName(PackingFill f) { return f == PackingFill::Complete ? "complete" : "original"; }
 
 const char* pistonModeName(PistonMode m) { return m == PistonMode::Stress ? "stress" : "velocity"; }
+const char* loadingName(Loading l) { return l == Loading::Dynamic ? "dynamic" : "quasi-static"; }
 
 }  // namespace soilfabric

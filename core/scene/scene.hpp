@@ -100,6 +100,12 @@ struct TimeSection {
 
 enum class PistonMode { Stress, Velocity };
 
+/// How a stress stage is applied (docs/analysis.md, "Quasi-static loading").
+enum class Loading {
+  Dynamic,      ///< The servo drives the piston from the start, with the scene's law alone.
+  QuasiStatic,  ///< FIRE brings grains and piston to equilibrium at the stage's load first.
+};
+
 /// "oedometer": how the piston (the top wall) loads the specimen in the rigid cell.
 struct OedometerSection {
   PistonMode mode = PistonMode::Stress;
@@ -110,6 +116,9 @@ struct OedometerSection {
   double tolerance = 0.01;         ///< Stress held when within this fraction of the target (-).
   double servo_gain = 0.5;         ///< Fraction of the load error the servo corrects per step (-).
   double max_velocity = 0.2;       ///< Speed limit of the servo-driven piston (m/s).
+  /// Stress mode only: quasi-static loading minimises each stage onto its load with FIRE
+  /// before the servo takes over; the end criterion is the same.
+  Loading loading = Loading::Dynamic;
   /// The stress levels in order: `stages`, or `stress` alone.
   std::vector<double> stressLevels() const {
     return stages.empty() ? std::vector<double>{stress} : stages;
@@ -157,5 +166,6 @@ struct Scene {
 const char* arrangementName(Arrangement a);  ///< "layer-wise" or "discrete".
 const char* fillName(PackingFill f);         ///< "complete" or "original".
 const char* pistonModeName(PistonMode m);    ///< "stress" or "velocity".
+const char* loadingName(Loading l);          ///< "dynamic" or "quasi-static".
 
 }  // namespace soilfabric

@@ -228,7 +228,15 @@ OedometerSection readOedometer(const json& node) {
   o.tolerance = f.number("tolerance", o.tolerance, NumberRange::open(0.0, 1.0), "");
   o.servo_gain = f.number("servo_gain", o.servo_gain, NumberRange{0.0, 1.0, true, false}, "");
   o.max_velocity = f.number("max_velocity", o.max_velocity, NumberRange::positive(), "m/s");
+  o.loading = f.choice("loading", "dynamic", {"dynamic", "quasi-static"}) == "quasi-static"
+                  ? Loading::QuasiStatic
+                  : Loading::Dynamic;
   f.rejectUnknownKeys();
+  if (o.mode == PistonMode::Velocity && o.loading == Loading::QuasiStatic) {
+    throw InputError::field("oedometer.loading", "\"quasi-static\"",
+                            "must be \"dynamic\" when oedometer.mode is \"velocity\" (a "
+                            "quasi-static stage is brought to a stress, not a speed)");
+  }
   if (o.mode == PistonMode::Velocity && (!o.velocity || *o.velocity == 0.0)) {
     throw InputError::field("oedometer.velocity", o.velocity ? formatShort(*o.velocity) : "null",
                             "must be a non-zero number (m/s, > 0 compresses) when "

@@ -83,7 +83,8 @@ json sceneToJson(const Scene& scene) {
         {"velocity", optionalToJson(scene.oedometer->velocity)},
         {"tolerance", scene.oedometer->tolerance},
         {"servo_gain", scene.oedometer->servo_gain},
-        {"max_velocity", scene.oedometer->max_velocity}};
+        {"max_velocity", scene.oedometer->max_velocity},
+        {"loading", loadingName(scene.oedometer->loading)}};
   }
   const SpecimenSection& s = scene.specimen;
   return {{"format", kSceneFormat},

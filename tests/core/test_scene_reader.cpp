@@ -84,6 +84,7 @@ class TestSceneReader : public QObject {
     s.particles.push_back({{0.001, 0.002, 0.003}, 0.0005, 2500, {1, 2, 3}, {4, 5, 6}, true});
     s.walls = std::vector<WallSpec>{{{0, 0, 0}, {0, 0, 1}, {0, 0, 0.1}}};
     s.oedometer = OedometerSection{};
+    s.oedometer->loading = Loading::QuasiStatic;
     s.contact.wall.mu = 0.2;
     s.time.dt = 3e-8;
     s.specimen.densify = false;
@@ -117,6 +118,15 @@ class TestSceneReader : public QObject {
     const QString gain = errorOf(R"({"specimen": {"densify_gain": 0.2}})");
     QVERIFY2(gain.contains("specimen.densify_gain") && gain.contains("unknown key"),
              qPrintable(gain));
+    const QString loading = errorOf(R"({"oedometer": {"loading": "slow"}})");
+    QVERIFY2(loading.contains("oedometer.loading") && loading.contains("slow") &&
+                 loading.contains("quasi-static"),
+             qPrintable(loading));
+    // A velocity-driven piston has no stress to minimise onto.
+    const QString velocity = errorOf(
+        R"({"oedometer": {"mode": "velocity", "velocity": 0.01, "loading": "quasi-static"}})");
+    QVERIFY2(velocity.contains("oedometer.loading") && velocity.contains("velocity"),
+             qPrintable(velocity));
   }
 };
 

@@ -112,6 +112,67 @@ class TestCompaction : public QObject {
     }));
   }
 
+  void quasiStaticLoadingReachesTheSameStateInFewerSteps() {
+    // Nearly elastic grains (the method's damping): the servo's dynamic loading rings for a
+    // long time before the energy is below the limit; FIRE's loading arrives at rest.
+    Scene scene = oedometerScene();
+    scene.contact.restitution.reset();  // the method's gn: restitution about 0.99
+    const CompactionResult dynamic = compact(cubicStack(), scene);
+    scene.oedometer->loading = Loading::QuasiStatic;
+    const CompactionResult loaded = compact(cubicStack(), scene);
+    QVERIFY2(dynamic.end == CompactionEnd::Settled, dynamic.end_reason.c_str());
+    QVERIFY2(loaded.end == CompactionEnd::Settled, loaded.end_reason.c_str());
+    QCOMPARE(dynamic.quasi_static_steps, std::int64_t{0});
+    QVERIFY(loaded.quasi_static_steps > 0 && loaded.quasi_static_steps < loaded.steps);
+    QVERIFY(loaded.end_reason.find("quasi-static loading") != std::string::npos);
+    // Steps until settled, not counting the checks that confirm it (2400 against 1150 when
+    // written, 1000 of each confirming).
+    constexpr std::int64_t confirming = kSettledChecks * kSettlingCheckEvery;
+    QVERIFY2(2 * (loaded.steps - confirming) < dynamic.steps - confirming,
+             qPrintable(QString("%1 against %2 steps").arg(loaded.steps).arg(dynamic.steps)));
+    // The same end state: the stack's analytic strain (see servoHoldsTargetStress), the
+    // stress held by the servo after the minimisation.
+    const double target = scene.oedometer->stress;
+    const double strain = 4.0 * target * pistonArea() / 9.0 / scene.contact.kn / kEdge;
+    for (const CompactionResult* r : {&dynamic, &loaded}) {
+      QVERIFY(std::abs(r->series.piston_stress.back() - target) <= 0.01 * target);
+      QVERIFY2(std::abs(r->series.vertical_strain.back() - strain) < 0.05 * strain,
+               qPrintable(QString::number(r->series.vertical_strain.back())));
+    }
+    // A sample marks the end of the loading; time never goes back.
+    QVERIFY(loaded.series.time.size() >= 3);
+    for (std::size_t k = 1; k < loaded.series.time.size(); ++k)
+      QVERIFY(loaded.series.time[k] > loaded.series.time[k - 1]);
+  }
+
+  void quasiStaticLoadingLoadsEveryStage() {
+    Scene scene = oedometerScene();
+    scene.contact.restitution.reset();  // the method's gn: restitution about 0.99
+    scene.oedometer->loading = Loading::QuasiStatic;
+    scene.oedometer->stages = {5e3, 2e4};
+    const CompactionResult two = compact(cubicStack(), scene);
+    scene.oedometer->stages = {5e3};
+    const CompactionResult one = compact(cubicStack(), scene);
+    QVERIFY2(two.end == CompactionEnd::Settled, two.end_reason.c_str());
+    QVERIFY(std::abs(two.series.piston_stress.back() - 2e4) <= 0.01 * 2e4);
+    QCOMPARE(two.series.stage.back(), 1.0);
+    QVERIFY(two.quasi_static_steps > one.quasi_static_steps);
+  }
+
+  void quasiStaticLoadingCanBeCancelled() {
+    std::atomic<bool> cancel{false};
+    CompactionControl control;
+    control.cancel = &cancel;
+    control.progress_every = std::chrono::milliseconds(0);
+    control.progress = [&](const CompactionProgress&) { cancel = true; };
+    Scene scene = oedometerScene();
+    scene.oedometer->loading = Loading::QuasiStatic;
+    const CompactionResult r = compact(cubicStack(), scene, control);
+    QCOMPARE(r.end, CompactionEnd::Cancelled);
+    QVERIFY(r.quasi_static_steps > 0);
+    QVERIFY(r.steps == r.quasi_static_steps);
+  }
+
   void velocityPistonStopsAtTheStress() {
     Scene scene = oedometerScene();
     scene.oedometer->mode = PistonMode::Velocity;
