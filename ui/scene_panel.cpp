@@ -152,9 +152,20 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
 
   QFormLayout* oedometer = group(tr("Oedometer"));
   mode_ = new QComboBox(this);
+  mode_->setObjectName("oedometer.mode");
   mode_->addItems({"stress", "velocity"});
   mode_->setToolTip(tr("stress: servo to the target; velocity: set piston speed"));
   oedometer->addRow(tr("piston"), mode_);
+  loading_ = new QComboBox(this);
+  loading_->setObjectName("oedometer.loading");
+  loading_->addItems({"dynamic", "quasi-static"});
+  loading_->setToolTip(
+      tr("dynamic: the servo loads with the scene's law alone (the method); quasi-static: "
+         "each stage is first minimised onto its load, about 4x faster, lower K0 "
+         "(oedometer.loading, stress mode only)"));
+  oedometer->addRow(tr("loading"), loading_);
+  connect(mode_, &QComboBox::currentIndexChanged, this,
+          [this](int mode) { loading_->setEnabled(mode == 0); });
   auto oedo = [](Scene& s) -> OedometerSection& {
     if (!s.oedometer) s.oedometer = OedometerSection{};
     return *s.oedometer;
@@ -189,7 +200,7 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
               [](Scene& s) { return &s.fabric.relative_threshold; });
   layout->addStretch(1);
 
-  for (QComboBox* c : {arrangement_, fill_, mode_})
+  for (QComboBox* c : {arrangement_, fill_, mode_, loading_})
     connect(c, &QComboBox::currentIndexChanged, this, &ScenePanel::edited);
   for (QSpinBox* s : {seed_, min_contacts_})
     connect(s, &QSpinBox::valueChanged, this, &ScenePanel::edited);
@@ -253,6 +264,8 @@ void ScenePanel::setScene(const Scene& scene) {
   arrangement_->setCurrentIndex(scene.specimen.arrangement == Arrangement::LayerWise ? 0 : 1);
   fill_->setCurrentIndex(scene.specimen.fill == PackingFill::Complete ? 0 : 1);
   mode_->setCurrentIndex(base_.oedometer->mode == PistonMode::Stress ? 0 : 1);
+  loading_->setCurrentIndex(base_.oedometer->loading == Loading::Dynamic ? 0 : 1);
+  loading_->setEnabled(base_.oedometer->mode == PistonMode::Stress);
   seed_->setValue(static_cast<int>(scene.specimen.seed));
   min_contacts_->setValue(scene.fabric.min_contacts);
   for (const NumberField& f : numbers_) f.edit->setText(shown(*f.target(base_) / f.scale));
@@ -299,6 +312,10 @@ Scene ScenePanel::scene() const {
   s.specimen.seed = static_cast<std::uint64_t>(seed_->value());
   s.fabric.min_contacts = min_contacts_->value();
   s.oedometer->mode = mode_->currentIndex() == 0 ? PistonMode::Stress : PistonMode::Velocity;
+  // A velocity-driven piston loads dynamically whatever the (disabled) choice shows.
+  s.oedometer->loading = s.oedometer->mode == PistonMode::Stress && loading_->currentIndex() == 1
+                             ? Loading::QuasiStatic
+                             : Loading::Dynamic;
   for (const NumberField& f : numbers_) *f.target(s) = parseNumber(f.edit, f.key) * f.scale;
   for (const OptionalField& f : optionals_) {
     std::optional<double>& v = *f.target(s);

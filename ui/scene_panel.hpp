@@ -76,7 +76,7 @@ class ScenePanel : public QWidget {
   QLabel* size_label_ = nullptr;
   // Box: x, y, z edges; cylinder: diameter (x) and height (z), y hidden. mm.
   QLineEdit *box_x_ = nullptr, *box_y_ = nullptr, *box_z_ = nullptr;
-  QComboBox *arrangement_ = nullptr, *fill_ = nullptr, *mode_ = nullptr;
+  QComboBox *arrangement_ = nullptr, *fill_ = nullptr, *mode_ = nullptr, *loading_ = nullptr;
   QSpinBox *seed_ = nullptr, *min_contacts_ = nullptr;
 };
 

@@ -179,6 +179,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   if (o.mode == PistonMode::Velocity && !o.velocity) {
     throw InputError::field("oedometer.velocity", "null", "is required in velocity mode");
   }
+  checkLoading(o);
   const Cell cell(specimen, scene.specimen.container);
   const dem::TimeStepChoice step =
       dem::chooseTimeStep(specimen, scene.time, dem::stiffest(scene.contact));

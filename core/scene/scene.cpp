@@ -1,5 +1,7 @@
 #include "scene/scene.hpp"
 
+#include "common/error.hpp"
+
 namespace soilfabric {
 
 GsdSection defaultGsd() {
@@ -16,5 +18,13 @@ const char* fillName(PackingFill f) { return f == PackingFill::Complete ? "compl
 
 const char* pistonModeName(PistonMode m) { return m == PistonMode::Stress ? "stress" : "velocity"; }
 const char* loadingName(Loading l) { return l == Loading::Dynamic ? "dynamic" : "quasi-static"; }
+
+void checkLoading(const OedometerSection& o) {
+  if (o.mode == PistonMode::Velocity && o.loading == Loading::QuasiStatic) {
+    throw InputError::field("oedometer.loading", "\"quasi-static\"",
+                            "must be \"dynamic\" when oedometer.mode is \"velocity\" (a "
+                            "quasi-static stage is brought to a stress, not a speed)");
+  }
+}
 
 }  // namespace soilfabric

@@ -167,5 +167,7 @@ const char* arrangementName(Arrangement a);  ///< "layer-wise" or "discrete".
 const char* fillName(PackingFill f);         ///< "complete" or "original".
 const char* pistonModeName(PistonMode m);    ///< "stress" or "velocity".
 const char* loadingName(Loading l);          ///< "dynamic" or "quasi-static".
+/// Throws InputError (naming oedometer.loading) for quasi-static loading in velocity mode.
+void checkLoading(const OedometerSection& o);
 
 }  // namespace soilfabric

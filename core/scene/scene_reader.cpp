@@ -232,11 +232,7 @@ OedometerSection readOedometer(const json& node) {
                   ? Loading::QuasiStatic
                   : Loading::Dynamic;
   f.rejectUnknownKeys();
-  if (o.mode == PistonMode::Velocity && o.loading == Loading::QuasiStatic) {
-    throw InputError::field("oedometer.loading", "\"quasi-static\"",
-                            "must be \"dynamic\" when oedometer.mode is \"velocity\" (a "
-                            "quasi-static stage is brought to a stress, not a speed)");
-  }
+  checkLoading(o);
   if (o.mode == PistonMode::Velocity && (!o.velocity || *o.velocity == 0.0)) {
     throw InputError::field("oedometer.velocity", o.velocity ? formatShort(*o.velocity) : "null",
                             "must be a non-zero number (m/s, > 0 compresses) when "

@@ -156,6 +156,26 @@ class TestMainWindow : public QObject {
     }
   }
 
+  void loadingIsChosenInStressModeOnly() {
+    MainWindow w;
+    ui::ScenePanel* panel = w.scenePanel();
+    auto* loading = panel->findChild<QComboBox*>("oedometer.loading");
+    QVERIFY(loading);
+    QCOMPARE(w.editedScene().oedometer->loading, Loading::Dynamic);
+    loading->setCurrentIndex(1);
+    QCOMPARE(w.editedScene().oedometer->loading, Loading::QuasiStatic);
+    // Velocity mode: the choice is disabled and the scene loads dynamically.
+    auto* mode = panel->findChild<QComboBox*>("oedometer.mode");
+    QVERIFY(mode);
+    mode->setCurrentIndex(1);
+    panel->field("oedometer.velocity")->setText("0.01");
+    QVERIFY(!loading->isEnabled());
+    QCOMPARE(w.editedScene().oedometer->loading, Loading::Dynamic);
+    mode->setCurrentIndex(0);
+    QVERIFY(loading->isEnabled());
+    QCOMPARE(w.editedScene().oedometer->loading, Loading::QuasiStatic);
+  }
+
   void containerShapeIsEditable() {
     // Box to cylinder and back: diameter and height in mm, the y edge hidden for a
     // cylinder; a cylinder scene opens as one; an impossible diameter is refused by name.
