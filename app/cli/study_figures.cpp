@@ -104,6 +104,14 @@ std::vector<std::string> writeStudyFigures(const std::vector<study::CaseSummary>
       chart.series.push_back(std::move(pf));
       chart.series.push_back(std::move(lp));
     }
+    // Room above the tallest bar for the legend, which VTK puts in the top right corner
+    // (where the fines' LP bars are tallest): one line of it per series.
+    double tallest = 0.0;
+    for (const render::ChartSeries& s : chart.series)
+      for (double y : s.y) tallest = std::max(tallest, y);
+    if (tallest > 0.0) {
+      chart.y_max = tallest * (1.15 + 0.1 * static_cast<double>(chart.series.size()));
+    }
     write(chart, "contributions_" + preset + ".png");
   }
   return names;
