@@ -54,6 +54,8 @@ void writeCheckpointFile(const std::string& path, const CheckpointFile& checkpoi
     hdf5::writeDoubleAttribute(file.get(), "settled_checks", c.settled_checks);
     hdf5::writeDoubleAttribute(file.get(), "next_output", static_cast<double>(c.next_output));
     hdf5::writeDoubleAttribute(file.get(), "next_check", static_cast<double>(c.next_check));
+    hdf5::writeDoubleAttribute(file.get(), "quasi_static_steps",
+                               static_cast<double>(c.quasi_static_steps));
     if (!c.series.time.empty()) result_groups::writeTimeSeries(file.get(), c.series);
     if (!c.frames.empty()) result_groups::writeFrames(file.get(), c.frames);
     hdf5::writeDoubleAttribute(file.get(), "outputs_per_frame",
@@ -118,6 +120,9 @@ CheckpointFile readCheckpointFile(const std::string& path) {
   c.settled_checks = static_cast<int>(readCount(file.get(), "settled_checks", path));
   c.next_output = readCount(file.get(), "next_output", path);
   c.next_check = readCount(file.get(), "next_check", path);
+  // Checkpoints of builds before quasi-static loading have none: they loaded dynamically.
+  if (hdf5::attributeExists(file.get(), "quasi_static_steps"))
+    c.quasi_static_steps = readCount(file.get(), "quasi_static_steps", path);
   if (hdf5::exists(file.get(), "time_series"))
     c.series = result_groups::readTimeSeries(file.get(), path);
 

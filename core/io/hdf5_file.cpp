@@ -157,6 +157,10 @@ bool exists(hid_t parent, const std::string& name) {
   return H5Lexists(parent, name.c_str(), H5P_DEFAULT) > 0;
 }
 
+bool attributeExists(hid_t object, const std::string& name) {
+  return H5Aexists(object, name.c_str()) > 0;
+}
+
 Handle openGroup(hid_t parent, const std::string& name, const std::string& context) {
   if (!exists(parent, name)) throw missing(context, name, "group");
   Handle group(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose);

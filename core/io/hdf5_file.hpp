@@ -56,6 +56,8 @@ Handle createGroup(hid_t parent, const std::string& name);
 /// Throws InputError naming `context` if the group is missing.
 Handle openGroup(hid_t parent, const std::string& name, const std::string& context);
 bool exists(hid_t parent, const std::string& name);
+/// Whether `object` has an attribute `name` (for attributes newer versions added).
+bool attributeExists(hid_t object, const std::string& name);
 
 void writeStringAttribute(hid_t object, const std::string& name, const std::string& value);
 void writeDoubleAttribute(hid_t object, const std::string& name, double value);

@@ -296,6 +296,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     beginStage();
   } else {
     result.series = from->series;
+    result.quasi_static_steps = from->quasi_static_steps;
   }
 
   while (!ended && sim.stepCount() < length.steps) {
@@ -354,7 +355,8 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     }
     if (!ended && control.checkpoint && control.checkpoint_due && control.checkpoint_due()) {
       control.checkpoint({sim.checkpoint(), stage, holding, settled_checks, next_output, next_check,
-                          result.series, frames.frames, frames.outputs_per_frame});
+                          result.quasi_static_steps, result.series, frames.frames,
+                          frames.outputs_per_frame});
     }
     const auto now = std::chrono::steady_clock::now();
     if ((control.progress || control.live) &&

@@ -61,14 +61,15 @@ struct CompactionProgress {
 /// from it gives the same bytes as a run never stopped (io/checkpoint_file.hpp stores it).
 struct CompactionCheckpoint {
   dem::SimulationCheckpoint simulation;
-  int stage = 0;                       ///< Current stage, from 0.
-  bool holding = false;                ///< Velocity mode: target reached, piston stopped.
-  int settled_checks = 0;              ///< Settling checks passed in a row.
-  std::int64_t next_output = 0;        ///< Step of the next stored sample.
-  std::int64_t next_check = 0;         ///< Step of the next settling check.
-  TimeSeries series;                   ///< Samples so far.
-  std::vector<RecordedFrame> frames;   ///< Frames so far.
-  std::int64_t outputs_per_frame = 0;  ///< Samples between frames now (FrameRecorder).
+  int stage = 0;                        ///< Current stage, from 0.
+  bool holding = false;                 ///< Velocity mode: target reached, piston stopped.
+  int settled_checks = 0;               ///< Settling checks passed in a row.
+  std::int64_t next_output = 0;         ///< Step of the next stored sample.
+  std::int64_t next_check = 0;          ///< Step of the next settling check.
+  std::int64_t quasi_static_steps = 0;  ///< Steps of quasi-static loading so far.
+  TimeSeries series;                    ///< Samples so far.
+  std::vector<RecordedFrame> frames;    ///< Frames so far.
+  std::int64_t outputs_per_frame = 0;   ///< Samples between frames now (FrameRecorder).
   bool operator==(const CompactionCheckpoint&) const = default;
 };
 

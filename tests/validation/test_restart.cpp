@@ -92,6 +92,19 @@ class TestRestart : public QObject {
     QVERIFY(sameResult(whole, resumeCompaction(specimen(), scene, *late)));
   }
 
+  void resumedQuasiStaticRunEndsWithTheSameBytes() {
+    // Checkpoints come after a stage's minimisation: the second stage's happens after
+    // the resume, and the count of its steps carries over.
+    Scene scene = restartScene();
+    scene.oedometer->loading = Loading::QuasiStatic;
+    std::optional<CompactionCheckpoint> taken;
+    const CompactionResult whole = compact(specimen(), scene, checkpointAt(2, taken));
+    QVERIFY(taken.has_value());
+    QVERIFY(taken->stage == 0 && taken->quasi_static_steps > 0);
+    QVERIFY(whole.quasi_static_steps > taken->quasi_static_steps);
+    QVERIFY(sameResult(whole, resumeCompaction(specimen(), scene, *taken)));
+  }
+
   void checkpointFileKeepsEveryBit() {
     QTemporaryDir tmp;
     const Scene scene = restartScene();
