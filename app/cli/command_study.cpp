@@ -17,6 +17,7 @@
 #include "io/fabric_report_json.hpp"
 #include "io/result_file.hpp"
 #include "pipeline/pipeline_stages.hpp"
+#include "scene/scene_reader.hpp"
 #include "scene/scene_writer.hpp"
 #include "scene/study_presets.hpp"
 #include "study/study.hpp"
@@ -120,6 +121,16 @@ bool runFromJson(const std::string& path, study::StudyRun& r) {
   }
 }
 
+// Whether the scene stored at `path` is `scene`, both through the file format (diameters
+// are stored in mm, so both sides are compared after the same rounding).
+bool sameScene(const std::string& path, const Scene& scene) {
+  try {
+    return loadScene(path) == parseScene(dumpScene(scene));
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 study::StudyRun runCase(const study::StudyCase& c, const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
   study::StudyRun run;
@@ -155,7 +166,7 @@ study::StudyRun runCase(const study::StudyCase& c, const std::filesystem::path& 
 int runStudyCommand(const Args& args) {
   const Arguments a(args, {"study",
                            {"--out", "--seeds", "--scale", "--presets", "--arrangements", "--fills",
-                            "--t-end", "--figures"},
+                            "--t-end", "--loading", "--figures"},
                            {},
                            0});
   study::StudyPlan plan;
@@ -174,6 +185,11 @@ int runStudyCommand(const Args& args) {
   }
   plan.scale = a.number("--scale", 0, true, "must be in (0, 10]").value_or(1.0);
   plan.t_end = a.number("--t-end", 0, true, "must be a duration > 0 (s)");
+  if (auto v = a.value("--loading")) {
+    if (*v != "dynamic" && *v != "quasi-static")
+      throw InputError::field("--loading", *v, "must be dynamic or quasi-static");
+    plan.loading = *v == "dynamic" ? Loading::Dynamic : Loading::QuasiStatic;
+  }
   const bool figures = a.onOff("--figures", true);
   const std::string out = a.value("--out").value_or("study");
   const std::vector<study::StudyCase> cases = study::planStudy(plan);
@@ -185,6 +201,20 @@ int runStudyCommand(const Args& args) {
                "into %s\n",
                cases.size(), plan.presets.size(), plan.arrangements.size(), plan.fills.size(),
                plan.seeds, plan.scale, out.c_str());
+  // A finished run is reused only if it was made with this case's scene: a study resumed
+  // with another --scale, --t-end or --loading, or by a build with other presets, would
+  // otherwise mix its runs into the tables. Checked before anything runs.
+  for (const study::StudyCase& c : cases) {
+    const std::filesystem::path dir = root / "runs" / c.runName();
+    if (!std::filesystem::exists(dir / "run.json")) continue;
+    if (!sameScene((dir / "scene.json").string(), c.scene)) {
+      throw InputError::field("--out", out,
+                              "holds run " + c.runName() +
+                                  " made with another scene (other --scale, --t-end or "
+                                  "--loading, or other presets): use another --out, or remove " +
+                                  (dir / "run.json").string() + " to run it again");
+    }
+  }
   std::vector<study::StudyRun> runs;
   std::vector<std::string> failures;
   const auto start = std::chrono::steady_clock::now();

@@ -133,7 +133,7 @@ const std::vector<Command>& commands() {
       {"study", "the original study: presets x arrangements x fills x seeds, tables and figures",
        "usage: soilfabric-cli study [--out DIR] [--seeds N] [--scale S] [--presets LIST]\n"
        "                            [--arrangements LIST] [--fills LIST] [--t-end T]\n"
-       "                            [--figures on|off]\n"
+       "                            [--loading dynamic|quasi-static] [--figures on|off]\n"
        "  Packs, compacts and analyses every case of the original study: the grading\n"
        "  presets ng-cu2.0, ng-cu2.5, wg-cu3.0, wg-cu3.5 x layer-wise and discrete x\n"
        "  original and complete fill x seeds 1..N, each with the preset's parameters. A\n"
@@ -149,6 +149,9 @@ const std::vector<Command>& commands() {
        "  --arrangements   layer-wise,discrete (default both)\n"
        "  --fills          original,complete (default both)\n"
        "  --t-end T        time limit of every compaction (s), instead of the presets'\n"
+       "  --loading L      dynamic (the presets'), or quasi-static: each stage first\n"
+       "                   minimised onto its load; faster, another K0 (docs/analysis.md)\n"
+       "  A finished run is reused only if made with the same scene.\n"
        "  The full study at scale 1 takes days on a 2-core machine: docs/study.md.\n",
        runStudyCommand},
   };

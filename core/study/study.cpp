@@ -56,6 +56,10 @@ std::vector<StudyCase> planStudy(const StudyPlan& plan) {
             : Container::cylinder(base.specimen.container.extent().x() * plan.scale,
                                   base.specimen.container.extent().z() * plan.scale);
     if (plan.t_end) base.time.t_end = *plan.t_end;
+    if (plan.loading) {
+      if (!base.oedometer) base.oedometer = OedometerSection{};
+      base.oedometer->loading = *plan.loading;
+    }
     const GsdReport gsd = makeGsdReport(base.gsd, base.specimen);
     for (Arrangement arrangement : plan.arrangements) {
       for (PackingFill fill : plan.fills) {

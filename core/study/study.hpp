@@ -30,9 +30,10 @@ struct StudyPlan {
   std::vector<std::string> presets;  ///< Names in kStudyPresets.
   std::vector<Arrangement> arrangements{Arrangement::LayerWise, Arrangement::Discrete};
   std::vector<PackingFill> fills{PackingFill::Original, PackingFill::Complete};
-  int seeds = 3;                ///< Seeds 1..seeds per case.
-  double scale = 1.0;           ///< Container edges x scale (-): 1 is the presets' 20 mm box.
-  std::optional<double> t_end;  ///< Replaces time.t_end of every case (s) when set.
+  int seeds = 3;                   ///< Seeds 1..seeds per case.
+  double scale = 1.0;              ///< Container edges x scale (-): 1 is the presets' 20 mm box.
+  std::optional<double> t_end;     ///< Replaces time.t_end of every case (s) when set.
+  std::optional<Loading> loading;  ///< Replaces oedometer.loading of every case when set.
 };
 
 /// The runs of `plan`, presets in order, then arrangement, fill, seed. Throws InputError

@@ -431,7 +431,26 @@ class TestCli : public QObject {
     QCOMPARE(again.err.count("done before"), 2);
     QVERIFY(summary.open(QIODevice::ReadOnly));
     QVERIFY(summary.readAll() == before);
+    summary.close();
     QCOMPARE(runCli({"study", "--presets", "ng-cu9"}).exit_code, 2);
+    // Resumed with another time limit: refused before anything runs, naming the run, and
+    // the tables are left as they were.
+    QStringList other = args;
+    other[other.indexOf("--t-end") + 1] = "0.0002";
+    const CliResult mixed = runCli(other, true);
+    QCOMPARE(mixed.exit_code, 2);
+    QVERIFY2(mixed.err.contains("ng-cu2.0_discrete_complete_seed-1") &&
+                 mixed.err.contains("another scene"),
+             qPrintable(mixed.err));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    QVERIFY(summary.readAll() == before);
+    summary.close();
+    QStringList quasi = args;
+    quasi << "--loading"
+          << "sideways";
+    const CliResult bad_loading = runCli(quasi, true);
+    QCOMPARE(bad_loading.exit_code, 2);
+    QVERIFY2(bad_loading.err.contains("--loading"), qPrintable(bad_loading.err));
   }
 
   void analyseAndCompactRefuseWrongInput() {
