@@ -186,9 +186,11 @@ int runStudyCommand(const Args& args) {
   plan.scale = a.number("--scale", 0, true, "must be in (0, 10]").value_or(1.0);
   plan.t_end = a.number("--t-end", 0, true, "must be a duration > 0 (s)");
   if (auto v = a.value("--loading")) {
-    if (*v != "dynamic" && *v != "quasi-static")
-      throw InputError::field("--loading", *v, "must be dynamic or quasi-static");
-    plan.loading = *v == "dynamic" ? Loading::Dynamic : Loading::QuasiStatic;
+    const std::vector<Loading> loading =
+        parseNames(*v, "--loading", {Loading::Dynamic, Loading::QuasiStatic}, loadingName);
+    if (loading.size() != 1)
+      throw InputError::field("--loading", *v, "must be one of dynamic quasi-static");
+    plan.loading = loading.front();
   }
   const bool figures = a.onOff("--figures", true);
   const std::string out = a.value("--out").value_or("study");

@@ -217,9 +217,10 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   // the stage's load and as heavy as the specimen, as one minimisation until they carry
   // that load in static equilibrium (the densification's criterion); the servo then
   // holds it while the scene's own dynamics settle. Returns false if cancelled.
-  const auto loadQuasiStatically = [&](double target) {
-    double specimen_mass = 0.0;
+  double specimen_mass = 0.0;  // the quasi-static piston's inertia
+  if (o.loading == Loading::QuasiStatic)
     for (std::size_t i = 0; i < specimen.size(); ++i) specimen_mass += specimen.mass(i);
+  const auto loadQuasiStatically = [&](double target) {
     dem::EquilibriumTarget minimise;
     minimise.unbalanced_force = kQuasiStaticRatio;
     minimise.max_steps = std::max<std::int64_t>(0, length.steps - sim.stepCount());
