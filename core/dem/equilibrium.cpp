@@ -94,6 +94,15 @@ EquilibriumResult relaxToEquilibrium(Simulation& sim, const EquilibriumTarget& t
     double dt;
     ~RestoreTimeStep() { sim.setTimeStep(dt); }
   } restore{sim, dt_start};
+  // And its own damping.
+  struct RestoreDamping {
+    Simulation& sim;
+    bool changed;
+    ~RestoreDamping() {
+      if (changed) sim.setNormalRestitution(std::nullopt);
+    }
+  } restore_damping{sim, target.restitution.has_value()};
+  if (target.restitution) sim.setNormalRestitution(target.restitution);
   EquilibriumResult out;
   double alpha = kAlphaStart;
   int positive = 0;

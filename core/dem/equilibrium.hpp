@@ -44,6 +44,11 @@ struct EquilibriumTarget {
   std::int64_t max_steps = 20000;             ///< Safety net (steps).
   const std::atomic<bool>* cancel = nullptr;  ///< Checked every few dozen steps.
   std::optional<Piston> piston;               ///< None: walls move as they are set.
+  /// If set, the contacts' normal damping while minimising is that of this restitution
+  /// coefficient (Simulation::setNormalRestitution), restored at the end. The equilibrium
+  /// is the same; the path is damped, so that nearly elastic grains knocked loose by a
+  /// piston settle instead of flying on.
+  std::optional<double> restitution;
   /// Called at every equilibrium check (every 50 steps) with the unbalanced force ratio
   /// just measured (-), for progress and live views.
   std::function<void(const Simulation&, double unbalanced_force)> on_check;

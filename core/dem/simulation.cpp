@@ -227,6 +227,8 @@ void Simulation::setUpParticles() {
     r_min = std::min(r_min, p_.radius[i]);
   }
   skin_ = n > 0 ? settings_.skin_fraction * r_min : 0.0;
+  made_particle_restitution_ = settings_.particle.restitution;
+  made_wall_restitution_ = settings_.wall.restitution;
   wall_gn_.resize(n);
   for (std::size_t i = 0; i < n; ++i) wall_gn_[i] = normalDamping(settings_.wall, mass_[i]);
   features_ = contactFeatures(settings_);

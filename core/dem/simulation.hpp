@@ -162,6 +162,12 @@ class Simulation {
   void steerAlongForces(double alpha);
   /// Sets every particle's velocity and angular velocity to zero.
   void stopParticles();
+  /// Replaces the normal damping of every particle and wall contact by the one that gives
+  /// restitution `e` (in (0, 1]), or, with no value, restores the laws the simulation was
+  /// made with. Springs, friction and the contacts' histories are untouched, and so is
+  /// any static equilibrium: for minimisers that damp the path only. Throws InputError for
+  /// e outside (0, 1].
+  void setNormalRestitution(std::optional<double> e);
   /// Heap memory held by the simulation's arrays (bytes): particle state and per-particle
   /// work arrays, the Verlet list with its histories, and the wall contacts.
   std::size_t memoryBytes() const;
@@ -187,6 +193,7 @@ class Simulation {
   void orderByCell();
 
   SimulationSettings settings_;
+  std::optional<double> made_particle_restitution_, made_wall_restitution_;  // as constructed
   ContactFeatures features_;         // what the force loop computes, from settings_ and damping
   ParticleSet p_;                    // in cell order (memory locality), not id order
   std::vector<std::int32_t> id_of_;  // particle id of each internal index

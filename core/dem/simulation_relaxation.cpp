@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "dem/simulation.hpp"
 #include "dem/simulation_detail.hpp"
 
@@ -46,6 +48,18 @@ void Simulation::stopParticles() {
     p_.velocity[i] = Vec3::Zero();
     p_.angular_velocity[i] = Vec3::Zero();
   }
+}
+
+void Simulation::setNormalRestitution(std::optional<double> e) {
+  if (e && !(*e > 0.0 && *e <= 1.0)) {
+    throw InputError::field("restitution", formatShort(*e), "must be in (0, 1]");
+  }
+  settings_.particle.restitution = e ? e : made_particle_restitution_;
+  settings_.wall.restitution = e ? e : made_wall_restitution_;
+  for (std::size_t i = 0; i < p_.size(); ++i) wall_gn_[i] = normalDamping(settings_.wall, mass_[i]);
+  for (std::size_t k = 0; k < pair_gn_.size(); ++k)
+    pair_gn_[k] = normalDamping(settings_.particle, pair_m_eff_[k]);
+  features_ = contactFeatures(settings_);
 }
 
 }  // namespace soilfabric::dem

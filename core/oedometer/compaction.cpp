@@ -29,6 +29,23 @@ constexpr std::int64_t kCancelEvery = 50;
 // Quasi-static loading ends at this unbalanced force ratio with the piston's load within
 // this fraction of the stage's: the densification's equilibrium (packing/column_densification).
 constexpr double kQuasiStaticRatio = 0.01;
+// Its minimisation damps collisions to this restitution: with the method's damping
+// (restitution about 0.999 for fine grains) grains the piston knocks loose fly on, and a
+// loose specimen turned into a gas that FIRE could not stop (docs/analysis.md).
+constexpr double kQuasiStaticRestitution = 0.1;
+// FIRE's step may grow to this fraction of the stable limit sqrt(2 m_min / k), about
+// 0.28 sqrt(m_min / k): the densification's 0.3 (packing/column_densification.cpp).
+constexpr double kQuasiStaticMaxStep = 0.2;
+// The minimisation's piston speed: the speed at which a collision presses the lightest
+// grain by this fraction of its diameter (v = f d sqrt(k / m)); the servo's speed limit
+// if that is higher (6.3 m/s for NG Cu 2.5). Only the end state counts. At the servo's
+// 0.2 m/s and a fixed step, the loose NG Cu 2.5 specimen had closed 87 um of its 128 um
+// after 85,000 steps; at 6.3 m/s with the grown step, all of it in 67,850.
+constexpr double kQuasiStaticPress = 1e-3;
+// While a quasi-static stage settles under the scene's own dynamics, a kinetic energy
+// above this multiple of the stop limit means the minimised specimen is collapsing
+// (a loose arch giving way): it is minimised again under the stage's load.
+constexpr double kCollapseEnergy = 10.0;
 
 // How far a run is, for progress bars and ETAs: the larger of the time limit's share used
 // and the stages' way to settling. Within a stage whose stress is held, the slower of the
@@ -218,15 +235,30 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   // that load in static equilibrium (the densification's criterion); the servo then
   // holds it while the scene's own dynamics settle. Returns false if cancelled.
   double specimen_mass = 0.0;  // the quasi-static piston's inertia
-  if (o.loading == Loading::QuasiStatic)
-    for (std::size_t i = 0; i < specimen.size(); ++i) specimen_mass += specimen.mass(i);
+  double press_speed = o.max_velocity;
+  if (o.loading == Loading::QuasiStatic) {
+    double d_lightest = 0.0, m_lightest = std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < specimen.size(); ++i) {
+      const double m = specimen.mass(i);
+      specimen_mass += m;
+      if (m < m_lightest) {
+        m_lightest = m;
+        d_lightest = 2.0 * specimen.radius[i];
+      }
+    }
+    // sqrt(m / k) of the lightest grain is stable_limit / sqrt(2).
+    press_speed = std::max(
+        press_speed, kQuasiStaticPress * d_lightest * std::numbers::sqrt2 / step.stable_limit);
+  }
   const auto loadQuasiStatically = [&](double target) {
     dem::EquilibriumTarget minimise;
     minimise.unbalanced_force = kQuasiStaticRatio;
     minimise.max_steps = std::max<std::int64_t>(0, length.steps - sim.stepCount());
     minimise.cancel = control.cancel;
+    minimise.restitution = kQuasiStaticRestitution;
+    minimise.max_dt = kQuasiStaticMaxStep * step.stable_limit;
     minimise.piston =
-        dem::Piston{cell.piston(), target * cell.pistonArea(), specimen_mass, o.max_velocity};
+        dem::Piston{cell.piston(), target * cell.pistonArea(), specimen_mass, press_speed};
     minimise.on_check = [&](const dem::Simulation& now, double ratio) {
       const auto wall_now = std::chrono::steady_clock::now();
       if (wall_now - last_progress < control.progress_every) return;
@@ -331,6 +363,12 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     const bool stress_held =
         o.mode == PistonMode::Stress ? std::abs(piston - target) <= o.tolerance * target : holding;
     settled_checks = stress_held && calm && balanced ? settled_checks + 1 : 0;
+    if (o.loading == Loading::QuasiStatic &&
+        kinetic > kCollapseEnergy * scene.stop.kinetic_energy) {
+      beginStage();
+      if (ended) break;
+      continue;
+    }
     const double done =
         estimate.update(static_cast<double>(sim.stepCount()) /
                             static_cast<double>(std::max<std::int64_t>(length.steps, 1)),

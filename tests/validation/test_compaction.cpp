@@ -145,6 +145,27 @@ class TestCompaction : public QObject {
       QVERIFY(loaded.series.time[k] > loaded.series.time[k - 1]);
   }
 
+  void quasiStaticLoadingClosesALooseStackWithoutAGas() {
+    // The stack's three layers half a radius apart, nearly elastic grains: the piston
+    // knocks the top layer onto the next. The minimisation's damped collisions bring
+    // them to rest on each other, at the touching stack's analytic strain.
+    ParticleSet loose = cubicStack();
+    for (std::size_t i = 0; i < loose.size(); ++i) loose.position[i].z() *= 1.25;
+    Scene scene = oedometerScene();
+    scene.contact.restitution.reset();  // the method's gn: restitution about 0.99
+    scene.oedometer->loading = Loading::QuasiStatic;
+    const CompactionResult r = compact(loose, scene);
+    QVERIFY2(r.end == CompactionEnd::Settled, r.end_reason.c_str());
+    const double target = scene.oedometer->stress;
+    QVERIFY(std::abs(r.series.piston_stress.back() - target) <= 0.01 * target);
+    const double h0 = 7.0 * kR;  // grain bottoms to tops as built
+    const double compression = 4.0 * target * pistonArea() / 9.0 / scene.contact.kn;
+    const double height = h0 * (1.0 - r.series.vertical_strain.back());
+    QVERIFY2(std::abs(height - (kEdge - compression)) < 0.05 * compression,
+             qPrintable(QString("height %1 m").arg(height)));
+    QVERIFY2(r.steps < 20000, qPrintable(QString("%1 steps").arg(r.steps)));
+  }
+
   void quasiStaticLoadingLoadsEveryStage() {
     Scene scene = oedometerScene();
     scene.contact.restitution.reset();  // the method's gn: restitution about 0.99

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "common/error.hpp"
 #include "dem/rolling_resistance.hpp"
 #include "dem/simulation.hpp"
 #include "validation/analytic_setup.hpp"
@@ -89,6 +90,35 @@ class TestDemContact : public QObject {
     const double p0 = mass(r1) * 0.2;
     const double p1 = mass(r1) * after.velocity[0].x() + mass(r2) * after.velocity[1].x();
     QVERIFY(std::abs(p1 - p0) < 1e-9 * p0);
+  }
+
+  void restitutionOverrideDampsContactsUntilRestored() {
+    // An undamped law overridden to e = 0.4, for a wall bounce and a pair collision; once
+    // restored, a bounce is elastic again (tolerance as above).
+    const double r = 1e-3, kn = 1e7, speed = 0.3;
+    ParticleSet ps = spheres({{Vec3(0, 0, r + 1e-6), r}, {Vec3(0, 0, 3 * r + 3e-6), r}});
+    ps.velocity[0] = Vec3(0, 0, -speed);
+    SimulationSettings s = frictionless(kn, std::sqrt(mass(r) / kn) / 2000.0);
+    Simulation sim(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), {}}}, s);
+    sim.setNormalRestitution(0.4);
+    collide(sim, 2000000);  // off the wall
+    const double bounced = sim.state().velocity[0].z() / speed;
+    QVERIFY2(std::abs(bounced - 0.4) < 2e-3, qPrintable(QString::number(bounced)));
+    const double v_up = sim.state().velocity[0].z();
+    collide(sim, 2000000);  // into the sphere above, at rest
+    const ParticleSet after = sim.state();
+    const double pair = (after.velocity[1].z() - after.velocity[0].z()) / v_up;
+    QVERIFY2(std::abs(pair - 0.4) < 2e-3, qPrintable(QString::number(pair)));
+    // Overridden and restored before the bounce: elastic.
+    Simulation restored(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), {}}}, s);
+    restored.setNormalRestitution(0.4);
+    restored.setNormalRestitution(std::nullopt);
+    collide(restored, 2000000);
+    const double elastic = restored.state().velocity[0].z() / speed;
+    QVERIFY2(std::abs(elastic - 1.0) < 2e-3, qPrintable(QString::number(elastic)));
+    for (const double bad : {0.0, -0.5, 1.5}) {
+      QVERIFY_THROWS_EXCEPTION(InputError, sim.setNormalRestitution(bad));
+    }
   }
 
   void sphereBouncesOffAWall() {
