@@ -161,8 +161,8 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   loading_->addItems({"dynamic", "quasi-static"});
   loading_->setToolTip(
       tr("dynamic: the servo loads with the scene's law alone (the method); quasi-static: "
-         "each stage is first minimised onto its load, about 4x faster, lower K0 "
-         "(oedometer.loading, stress mode only)"));
+         "each stage is first minimised onto its load, about 6x faster (minutes instead "
+         "of hours for loose specimens), lower K0 (oedometer.loading, stress mode only)"));
   oedometer->addRow(tr("loading"), loading_);
   connect(mode_, &QComboBox::currentIndexChanged, this,
           [this](int mode) { loading_->setEnabled(mode == 0); });
