@@ -56,6 +56,8 @@ void writeCheckpointFile(const std::string& path, const CheckpointFile& checkpoi
     hdf5::writeDoubleAttribute(file.get(), "next_check", static_cast<double>(c.next_check));
     hdf5::writeDoubleAttribute(file.get(), "quasi_static_steps",
                                static_cast<double>(c.quasi_static_steps));
+    hdf5::writeDoubleAttribute(file.get(), "quasi_static_minimisations",
+                               c.quasi_static_minimisations);
     if (!c.series.time.empty()) result_groups::writeTimeSeries(file.get(), c.series);
     if (!c.frames.empty()) result_groups::writeFrames(file.get(), c.frames);
     hdf5::writeDoubleAttribute(file.get(), "outputs_per_frame",
@@ -123,6 +125,11 @@ CheckpointFile readCheckpointFile(const std::string& path) {
   // Checkpoints of builds before quasi-static loading have none: they loaded dynamically.
   if (hdf5::attributeExists(file.get(), "quasi_static_steps"))
     c.quasi_static_steps = readCount(file.get(), "quasi_static_steps", path);
+  // Those of builds before the count of minimisations: one per stage begun.
+  c.quasi_static_minimisations =
+      hdf5::attributeExists(file.get(), "quasi_static_minimisations")
+          ? static_cast<int>(readCount(file.get(), "quasi_static_minimisations", path))
+          : (c.quasi_static_steps > 0 ? c.stage + 1 : 0);
   if (hdf5::exists(file.get(), "time_series"))
     c.series = result_groups::readTimeSeries(file.get(), path);
 

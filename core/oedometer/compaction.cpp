@@ -274,6 +274,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     const dem::EquilibriumResult loaded = dem::relaxToEquilibrium(sim, minimise);
     if (!loaded.status.ok) throw Error("compaction stopped: " + loaded.status.message);
     result.quasi_static_steps += loaded.steps;
+    ++result.quasi_static_minimisations;
     return !loaded.cancelled;
   };
   const auto startStage = [&] {
@@ -330,6 +331,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   } else {
     result.series = from->series;
     result.quasi_static_steps = from->quasi_static_steps;
+    result.quasi_static_minimisations = from->quasi_static_minimisations;
   }
 
   while (!ended && sim.stepCount() < length.steps) {
@@ -394,8 +396,8 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     }
     if (!ended && control.checkpoint && control.checkpoint_due && control.checkpoint_due()) {
       control.checkpoint({sim.checkpoint(), stage, holding, settled_checks, next_output, next_check,
-                          result.quasi_static_steps, result.series, frames.frames,
-                          frames.outputs_per_frame});
+                          result.quasi_static_steps, result.quasi_static_minimisations,
+                          result.series, frames.frames, frames.outputs_per_frame});
     }
     const auto now = std::chrono::steady_clock::now();
     if ((control.progress || control.live) &&
@@ -415,8 +417,11 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
                         formatShort(scene.stop.kinetic_energy) + " J)";
   }
   if (result.quasi_static_steps > 0) {
-    result.end_reason += "; " + std::to_string(result.quasi_static_steps) + " of the " +
-                         std::to_string(sim.stepCount()) + " steps were quasi-static loading";
+    result.end_reason +=
+        "; " + std::to_string(result.quasi_static_steps) + " of the " +
+        std::to_string(sim.stepCount()) + " steps were quasi-static loading, in " +
+        std::to_string(result.quasi_static_minimisations) +
+        (result.quasi_static_minimisations == 1 ? " minimisation" : " minimisations");
   }
   if (result.series.time.back() != sim.time()) {
     appendSample(result.series, sim, cell, stage, specimen.size());

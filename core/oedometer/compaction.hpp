@@ -67,6 +67,7 @@ struct CompactionCheckpoint {
   std::int64_t next_output = 0;         ///< Step of the next stored sample.
   std::int64_t next_check = 0;          ///< Step of the next settling check.
   std::int64_t quasi_static_steps = 0;  ///< Steps of quasi-static loading so far.
+  int quasi_static_minimisations = 0;   ///< Its minimisations so far.
   TimeSeries series;                    ///< Samples so far.
   std::vector<RecordedFrame> frames;    ///< Frames so far.
   std::int64_t outputs_per_frame = 0;   ///< Samples between frames now (FrameRecorder).
@@ -106,6 +107,9 @@ struct CompactionResult {
   /// Of them, steps of quasi-static loading (oedometer.loading), FIRE's rather than the
   /// scene's dynamics; 0 for dynamic loading.
   std::int64_t quasi_static_steps = 0;
+  /// How many minimisations they were: one per stage, and one more each time a minimised
+  /// specimen collapsed while the scene's dynamics confirmed it.
+  int quasi_static_minimisations = 0;
 };
 
 /// Compacts `specimen` (a packed specimen, centred on the origin) in the oedometer of

@@ -178,6 +178,9 @@ class TestCompaction : public QObject {
     QVERIFY(std::abs(two.series.piston_stress.back() - 2e4) <= 0.01 * 2e4);
     QCOMPARE(two.series.stage.back(), 1.0);
     QVERIFY(two.quasi_static_steps > one.quasi_static_steps);
+    QVERIFY(two.quasi_static_minimisations >= 2);  // one per stage, more if one collapsed
+    QVERIFY(one.quasi_static_minimisations >= 1);
+    QVERIFY(two.end_reason.find("minimisations") != std::string::npos);
   }
 
   void quasiStaticLoadingCanBeCancelled() {

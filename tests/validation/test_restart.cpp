@@ -102,7 +102,11 @@ class TestRestart : public QObject {
     QVERIFY(taken.has_value());
     QVERIFY(taken->stage == 0 && taken->quasi_static_steps > 0);
     QVERIFY(whole.quasi_static_steps > taken->quasi_static_steps);
-    QVERIFY(sameResult(whole, resumeCompaction(specimen(), scene, *taken)));
+    QVERIFY(taken->quasi_static_minimisations >= 1);
+    QVERIFY(whole.quasi_static_minimisations > taken->quasi_static_minimisations);
+    const CompactionResult resumed = resumeCompaction(specimen(), scene, *taken);
+    QVERIFY(sameResult(whole, resumed));
+    QCOMPARE(resumed.quasi_static_minimisations, whole.quasi_static_minimisations);
   }
 
   void checkpointFileKeepsEveryBit() {
