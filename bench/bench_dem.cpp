@@ -8,6 +8,8 @@
 // compacted specimen's, where the per-contact arithmetic is what costs.
 // Prints one Markdown row: particles, threads, steps, contact law, loop, particle-steps per
 // second, contacts at the end, peak RSS (MiB), simulation arrays per particle (bytes).
+// Also prints, on stderr, a digest of the final positions and velocities, so that two builds
+// timed against each other can be seen to compute the same bits.
 // --skin F sets the Verlet skin as a fraction of the smallest radius (default 0.2).
 // --lammps DIR also writes DIR/bench.data and DIR/in.bench: the same particles, walls,
 // contact law (pair and fix wall/gran hooke/history), time step, skin and piston, for
@@ -17,8 +19,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -166,5 +170,17 @@ int main(int argc, char** argv) {
               omp_get_max_threads(), steps, contact.c_str(), generic ? "generic" : "specialised",
               rate, sim.contacts().size(), bench::peakMemoryMiB(),
               static_cast<double>(sim.memoryBytes()) / static_cast<double>(packed.size()));
+  const ParticleSet end = sim.state();
+  std::uint64_t digest = 1469598103934665603ULL;  // FNV-1a over the bytes
+  for (const std::vector<Vec3>* field : {&end.position, &end.velocity, &end.angular_velocity}) {
+    for (const Vec3& v : *field) {
+      for (int a = 0; a < 3; ++a) {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &v[a], sizeof bits);
+        digest = (digest ^ bits) * 1099511628211ULL;
+      }
+    }
+  }
+  std::fprintf(stderr, "state digest %016llx\n", static_cast<unsigned long long>(digest));
   return 0;
 }
