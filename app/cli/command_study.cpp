@@ -9,6 +9,7 @@
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
+#include "cli/scene_source.hpp"
 #include "cli/stages.hpp"
 #include "cli/study_figures.hpp"
 #include "common/error.hpp"
@@ -131,33 +132,53 @@ bool sameScene(const std::string& path, const Scene& scene) {
   }
 }
 
+// Packs, compacts and analyses one case, with each stage's progress on stderr. The packed
+// specimen (specimen.h5) stays in the run's directory, and the compaction writes a
+// checkpoint there every few minutes (checkpoint.h5, removed when it ends): an interrupted
+// run resumes where it stopped rather than from the start. Its `seconds` then count from
+// the resumption.
 study::StudyRun runCase(const study::StudyCase& c, const std::filesystem::path& dir) {
   const auto start = std::chrono::steady_clock::now();
   study::StudyRun run;
   run.study_case = c;
-  const pipeline::PackedSpecimen packed = pipeline::packScene(c.scene);
-  const ResultFile specimen = pipeline::specimenFile(packed);
-  run.asked = packed.report.asked;
-  run.particles = packed.report.placed;
-  run.packed_porosity = packed.report.measures.porosity;
-  pipeline::CompactedState compacted = pipeline::compactSpecimen(c.scene, specimen);
-  ResultFile& state = compacted.state;
+  ensureDirectory(dir.string());
+  const std::string specimen_path = (dir / "specimen.h5").string();
+  if (std::filesystem::exists(specimen_path)) {
+    std::fprintf(stderr, "study: %s: the packed specimen of an earlier start, %s\n",
+                 c.runName().c_str(), specimen_path.c_str());
+  } else {
+    writeSpecimen(packScene(LoadedScene{c.scene, c.runName()}), specimen_path, std::nullopt);
+  }
+  const ResultFile specimen = readResultFile(specimen_path);
+  try {
+    const json packing = json::parse(specimen.packing_report_json);
+    run.asked = packing.at("asked");
+    run.particles = packing.at("placed");
+    run.packed_porosity = packing.at("porosity");
+  } catch (const json::exception& e) {
+    throw InputError::field(specimen_path, "its packing report",
+                            std::string("must be the report the packing wrote (") + e.what() +
+                                "): remove the file to pack the run again");
+  }
+  CheckpointOptions checkpoints;
+  checkpoints.path = (dir / "checkpoint.h5").string();
+  ResultFile state = compactSpecimen(c.scene, specimen, checkpoints);
   run.compaction_end = state.compaction_end;
   run.final_time = state.time_series.time.empty() ? 0.0 : state.time_series.time.back();
   const analysis::FabricReport report =
-      pipeline::analyseState(state, analysis::FabricCriterion::fromScene(c.scene.fabric));
+      analyseState(state, analysis::FabricCriterion::fromScene(c.scene.fabric));
   run.pf_fraction_number = report.fabric.pfFractionNumber();
   run.pf_fraction_mass = report.fabric.pfFractionMass();
   run.coordination_number = report.fabric.coordination_number;
   run.overlap = report.fabric.overlap;
   run.intervals = report.fabric.intervals;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ensureDirectory(dir.string());
   writeResultFile((dir / "state.h5").string(), state);
   writeTextFileAtomically((dir / "report.json").string(),
                           fabricReportToJson(report).dump(2) + "\n");
   writeTextFileAtomically((dir / "run.json").string(),
                           runToJson(run).dump(2) + "\n");  // last: marks it done
+  std::filesystem::remove(*checkpoints.path);              // a finished run needs none
   return run;
 }
 
@@ -206,15 +227,18 @@ int runStudyCommand(const Args& args) {
   // A finished run is reused only if it was made with this case's scene: a study resumed
   // with another --scale, --t-end or --loading, or by a build with other presets, would
   // otherwise mix its runs into the tables. Checked before anything runs.
+  // The same holds for the packed specimen and checkpoint an interrupted run left.
   for (const study::StudyCase& c : cases) {
     const std::filesystem::path dir = root / "runs" / c.runName();
-    if (!std::filesystem::exists(dir / "run.json")) continue;
-    if (!sameScene((dir / "scene.json").string(), c.scene)) {
-      throw InputError::field("--out", out,
-                              "holds run " + c.runName() +
-                                  " made with another scene (other --scale, --t-end or "
-                                  "--loading, or other presets): use another --out, or remove " +
-                                  (dir / "run.json").string() + " to run it again");
+    for (const char* kept : {"run.json", "specimen.h5", "checkpoint.h5"}) {
+      if (!std::filesystem::exists(dir / kept)) continue;
+      if (!sameScene((dir / "scene.json").string(), c.scene)) {
+        throw InputError::field("--out", out,
+                                "holds run " + c.runName() +
+                                    " made with another scene (other --scale, --t-end or "
+                                    "--loading, or other presets): use another --out, or remove " +
+                                    (dir / kept).string() + " to run it again");
+      }
     }
   }
   std::vector<study::StudyRun> runs;
@@ -230,6 +254,7 @@ int runStudyCommand(const Args& args) {
     if (!resumed) {
       ensureDirectory(dir.string());
       writeTextFileAtomically((dir / "scene.json").string(), dumpScene(c.scene) + "\n");
+      std::fprintf(stderr, "study: %zu/%zu %s\n", k + 1, cases.size(), c.runName().c_str());
       try {
         run = runCase(c, dir);
       } catch (const Error& e) {

@@ -432,6 +432,21 @@ class TestCli : public QObject {
     QVERIFY(summary.open(QIODevice::ReadOnly));
     QVERIFY(summary.readAll() == before);
     summary.close();
+    // A run interrupted after its packing: it resumes from its packed specimen, and the
+    // tables come out the same. A finished run leaves no checkpoint behind.
+    const QString seed2 = dir.filePath("s/runs/ng-cu2.0_discrete_complete_seed-2/");
+    QVERIFY(!QFile::exists(seed2 + "checkpoint.h5"));
+    QVERIFY(QFile::exists(seed2 + "specimen.h5"));
+    QVERIFY(QFile::remove(seed2 + "run.json") && QFile::remove(seed2 + "state.h5"));
+    const CliResult resumed = runCli(args, true);
+    QVERIFY2(resumed.exit_code == 0, qPrintable(resumed.err));
+    QCOMPARE(resumed.err.count("done before"), 1);
+    QCOMPARE(resumed.err.count("the packed specimen of an earlier start"), 1);
+    QVERIFY2(resumed.err.contains("compact: "), qPrintable(resumed.err));  // its progress
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    QVERIFY(summary.readAll() == before);
+    summary.close();
+    QCOMPARE(runCli({"study", "--presets", "ng-cu2.0", "--fills", "sideways"}).exit_code, 2);
     QCOMPARE(runCli({"study", "--presets", "ng-cu9"}).exit_code, 2);
     // Resumed with another time limit: refused before anything runs, naming the run, and
     // the tables are left as they were.
@@ -445,6 +460,11 @@ class TestCli : public QObject {
     QVERIFY(summary.open(QIODevice::ReadOnly));
     QVERIFY(summary.readAll() == before);
     summary.close();
+    // A packed specimen left by an interrupted run is refused the same way.
+    QVERIFY(QFile::remove(dir.filePath("s/runs/ng-cu2.0_discrete_complete_seed-1/run.json")));
+    const CliResult stale = runCli(other, true);
+    QCOMPARE(stale.exit_code, 2);
+    QVERIFY2(stale.err.contains("seed-1/specimen.h5"), qPrintable(stale.err));
     QStringList quasi = args;
     quasi << "--loading"
           << "sideways";
