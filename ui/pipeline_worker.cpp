@@ -108,13 +108,15 @@ ResultPointer PipelineWorker::compact(const Scene& scene, const ResultPointer& s
     waitWhilePaused();
     emit compactionSample(p.time, p.piston_stress, p.kinetic_energy, p.vertical_strain);
     emit progress("compaction", p.fraction,
-                  tr("t %1 ms, stage %2/%3, piston %4 kPa of %5 kPa, kinetic energy %6 J")
+                  tr("t %1 ms of at most %7 ms, stage %2/%3, piston %4 kPa of %5 kPa, kinetic "
+                     "energy %6 J")
                       .arg(p.time * 1e3, 0, 'g', 3)
                       .arg(p.stage + 1)
                       .arg(p.stages)
                       .arg(p.piston_stress * 1e-3, 0, 'g', 3)
                       .arg(p.target_stress * 1e-3, 0, 'g', 3)
-                      .arg(p.kinetic_energy, 0, 'g', 2));
+                      .arg(p.kinetic_energy, 0, 'g', 2)
+                      .arg(p.time_limit * 1e3, 0, 'g', 3));
   };
   auto last_frame = std::chrono::steady_clock::now() - kFrameInterval;
   control.live = [&](const dem::Simulation& sim) {

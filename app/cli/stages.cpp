@@ -76,7 +76,8 @@ ResultFile compactSpecimen(const Scene& scene, const ResultFile& specimen,
   Progress progress("compact");
   oedometer::CompactionControl control;
   control.progress = [&progress](const oedometer::CompactionProgress& p) {
-    progress.update(p.fraction, "t = " + formatShort(p.time) + " s, stage " +
+    progress.update(p.fraction, "t = " + formatShort(p.time) + " s of at most " +
+                                    formatShort(p.time_limit) + " s, stage " +
                                     std::to_string(p.stage + 1) + "/" + std::to_string(p.stages) +
                                     ", piston " + formatShort(p.piston_stress) + " Pa of " +
                                     formatShort(p.target_stress) + " Pa, kinetic energy " +

@@ -53,6 +53,8 @@ constexpr double kCollapseEnergy = 10.0;
 // ratio's way down from 1 to its limit, both on log scales. It never goes back. (By time
 // alone, the default scene showed 1 % and an ETA of 25 minutes when it settled.)
 class ProgressEstimate {
+  static constexpr double kShownBeforeTheEnd = 0.99;
+
  public:
   ProgressEstimate(int stages, double kinetic_limit, std::optional<double> ratio_limit)
       : stages_(stages), kinetic_limit_(kinetic_limit), ratio_limit_(ratio_limit) {}
@@ -67,7 +69,9 @@ class ProgressEstimate {
       if (ratio_limit_) within = std::min(within, logProgress(ratio, 1.0, *ratio_limit_));
     }
     shown_ = std::max({shown_, time_fraction, (stage + within) / stages_});
-    return std::min(shown_, 1.0);
+    // Only the end shows 100 %: a settled-looking state may still ring for a while (the
+    // quasi-static confirmation), and "100 %, ETA 0 s" for minutes misleads.
+    return std::min(shown_, kShownBeforeTheEnd);
   }
 
  private:
@@ -224,7 +228,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   auto last_progress = std::chrono::steady_clock::now();
   const auto reportProgress = [&](double done, double target) {
     if (control.progress) {
-      control.progress({done, sim.time(), stage, static_cast<int>(levels.size()),
+      control.progress({done, sim.time(), scene.time.t_end, stage, static_cast<int>(levels.size()),
                         cell.stress(sim, cell.piston()), target, sim.kineticEnergy(),
                         (cell.initialHeight() - cell.height(sim)) / cell.initialHeight()});
     }

@@ -46,9 +46,11 @@ const char* compactionEndName(CompactionEnd end);  ///< "settled", "time-limit",
 struct CompactionProgress {
   /// How far the run is (-, 0 to 1, never going back): the larger of the time limit's
   /// share used and the stages' way to settling (see the compaction's ProgressEstimate).
-  /// A run that settles reaches 1 long before its time limit.
+  /// A run that settles reaches 1 long before its time limit; before its end it shows at
+  /// most 0.99.
   double fraction = 0.0;
   double time = 0.0;             ///< s
+  double time_limit = 0.0;       ///< The scene's time.t_end, where the run stops anyway (s).
   int stage = 0;                 ///< Current stage, from 0.
   int stages = 1;                ///< Number of stages.
   double piston_stress = 0.0;    ///< Pa

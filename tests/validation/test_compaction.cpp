@@ -101,7 +101,8 @@ class TestCompaction : public QObject {
     QVERIFY(seen.size() >= 2);
     for (std::size_t k = 1; k < seen.size(); ++k) {
       QVERIFY(seen[k].fraction >= seen[k - 1].fraction);
-      QVERIFY(seen[k].fraction <= 1.0);
+      QVERIFY(seen[k].fraction <= (k + 1 < seen.size() ? 0.99 : 1.0));  // 1 only at the end
+      QCOMPARE(seen[k].time_limit, scene.time.t_end);
       if (seen[k].stage == 1) QVERIFY2(seen[k].fraction >= 0.5, qPrintable(QString::number(k)));
     }
     QCOMPARE(seen.back().fraction, 1.0);
