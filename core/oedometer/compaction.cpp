@@ -205,6 +205,20 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   const dem::TimeStepChoice step =
       dem::chooseTimeStep(specimen, scene.time, dem::stiffest(scene.contact));
   const dem::RunLength length = dem::runLength(scene.time, step.dt);
+  // The time limit (s): t_end, or time.steps at the scene's step. It is kept in time, not
+  // only in steps: a quasi-static minimisation takes longer steps than the scene's (a
+  // loose specimen's run had gone on to 1.15 t_end). The margin absorbs the rounding of
+  // the summed steps, so a dynamic run still ends on its last step.
+  const double time_limit = static_cast<double>(length.steps) * step.dt;
+  const auto timeLeft = [&](const dem::Simulation& s) {
+    return time_limit * (1.0 - 1e-9) - s.time();
+  };
+  // The share of the limit used, in steps or in time, whichever is further.
+  const auto limitUsed = [&](const dem::Simulation& s) {
+    return std::max(static_cast<double>(s.stepCount()) /
+                        static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
+                    s.time() / time_limit);
+  };
   const dem::SimulationSettings settings = dem::simulationSettings(scene, step.dt);
   if (from != nullptr) {
     checkBelongs(*from, specimen);
@@ -228,7 +242,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   auto last_progress = std::chrono::steady_clock::now();
   const auto reportProgress = [&](double done, double target) {
     if (control.progress) {
-      control.progress({done, sim.time(), scene.time.t_end, stage, static_cast<int>(levels.size()),
+      control.progress({done, sim.time(), time_limit, stage, static_cast<int>(levels.size()),
                         cell.stress(sim, cell.piston()), target, sim.kineticEnergy(),
                         (cell.initialHeight() - cell.height(sim)) / cell.initialHeight()});
     }
@@ -257,10 +271,13 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   const auto loadQuasiStatically = [&](double target) {
     dem::EquilibriumTarget minimise;
     minimise.unbalanced_force = kQuasiStaticRatio;
-    minimise.max_steps = std::max<std::int64_t>(0, length.steps - sim.stepCount());
     minimise.cancel = control.cancel;
     minimise.restitution = kQuasiStaticRestitution;
     minimise.max_dt = kQuasiStaticMaxStep * step.stable_limit;
+    // No step of FIRE is longer than max_dt, so this many cannot pass the time limit.
+    minimise.max_steps = std::max<std::int64_t>(
+        0, std::min<std::int64_t>(length.steps - sim.stepCount(),
+                                  static_cast<std::int64_t>(timeLeft(sim) / minimise.max_dt)));
     minimise.piston =
         dem::Piston{cell.piston(), target * cell.pistonArea(), specimen_mass, press_speed};
     minimise.on_check = [&](const dem::Simulation& now, double ratio) {
@@ -269,9 +286,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
       last_progress = wall_now;
       const double piston = cell.stress(now, cell.piston());
       reportProgress(
-          estimate.update(static_cast<double>(now.stepCount()) /
-                              static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
-                          stage, std::abs(piston - target) <= o.tolerance * target,
+          estimate.update(limitUsed(now), stage, std::abs(piston - target) <= o.tolerance * target,
                           now.kineticEnergy(), ratio),
           target);
     };
@@ -338,10 +353,11 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     result.quasi_static_minimisations = from->quasi_static_minimisations;
   }
 
-  while (!ended && sim.stepCount() < length.steps) {
-    const std::int64_t chunk =
-        std::min({kCancelEvery, length.steps - sim.stepCount(), next_output - sim.stepCount(),
-                  next_check - sim.stepCount()});
+  while (!ended && sim.stepCount() < length.steps && timeLeft(sim) > 0.0) {
+    const std::int64_t chunk = std::min(
+        {kCancelEvery, length.steps - sim.stepCount(), next_output - sim.stepCount(),
+         next_check - sim.stepCount(),
+         std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(timeLeft(sim) / step.dt)))});
     const dem::StepStatus status = sim.step(chunk);
     if (!status.ok) throw Error("compaction stopped: " + status.message);
     if (sim.stepCount() == next_output) {
@@ -375,10 +391,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
       if (ended) break;
       continue;
     }
-    const double done =
-        estimate.update(static_cast<double>(sim.stepCount()) /
-                            static_cast<double>(std::max<std::int64_t>(length.steps, 1)),
-                        stage, stress_held, kinetic, ratio);
+    const double done = estimate.update(limitUsed(sim), stage, stress_held, kinetic, ratio);
     if (settled_checks >= kSettledChecks) {
       settled_checks = 0;
       if (static_cast<std::size_t>(stage) + 1 < levels.size()) {

@@ -102,7 +102,9 @@ class TestCompaction : public QObject {
     for (std::size_t k = 1; k < seen.size(); ++k) {
       QVERIFY(seen[k].fraction >= seen[k - 1].fraction);
       QVERIFY(seen[k].fraction <= (k + 1 < seen.size() ? 0.99 : 1.0));  // 1 only at the end
-      QCOMPARE(seen[k].time_limit, scene.time.t_end);
+      // t_end, rounded up to whole steps.
+      QVERIFY(seen[k].time_limit >= scene.time.t_end &&
+              seen[k].time_limit < scene.time.t_end * (1 + 1e-5));
       if (seen[k].stage == 1) QVERIFY2(seen[k].fraction >= 0.5, qPrintable(QString::number(k)));
     }
     QCOMPARE(seen.back().fraction, 1.0);
@@ -165,6 +167,24 @@ class TestCompaction : public QObject {
     QVERIFY2(std::abs(height - (kEdge - compression)) < 0.05 * compression,
              qPrintable(QString("height %1 m").arg(height)));
     QVERIFY2(r.steps < 20000, qPrintable(QString("%1 steps").arg(r.steps)));
+  }
+
+  void quasiStaticLoadingStopsAtTheTimeLimit() {
+    // FIRE's steps grow past the scene's, so a step count alone let a loose specimen's run
+    // go on past t_end. With a limit shorter than the loading needs: it ends there.
+    ParticleSet loose = cubicStack();
+    for (std::size_t i = 0; i < loose.size(); ++i) loose.position[i].z() *= 1.25;
+    Scene scene = oedometerScene();
+    scene.contact.restitution.reset();
+    scene.oedometer->loading = Loading::QuasiStatic;
+    const CompactionResult full = compact(loose, scene);
+    QVERIFY2(full.end == CompactionEnd::Settled, full.end_reason.c_str());
+    scene.time.t_end = 0.3 * full.series.time.back();
+    const CompactionResult cut = compact(loose, scene);
+    QVERIFY2(cut.end == CompactionEnd::TimeLimit, cut.end_reason.c_str());
+    QVERIFY2(cut.series.time.back() <= scene.time.t_end * (1 + 1e-5),
+             qPrintable(
+                 QString("t %1 s, limit %2 s").arg(cut.series.time.back()).arg(scene.time.t_end)));
   }
 
   void quasiStaticLoadingLoadsEveryStage() {
