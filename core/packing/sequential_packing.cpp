@@ -83,6 +83,10 @@ class Packer {
       radius_.push_back(0.5 * c.interval.d);
     }
     total_ = list.total_count;
+    for (const IntervalCount& c : list.intervals) {
+      asked_.push_back(c.count);
+      total_mass_ += static_cast<double>(c.count) * c.particle_mass;
+    }
     buildWalls();
     result_.particles.position.reserve(static_cast<std::size_t>(total_));
     result_.particles.radius.reserve(static_cast<std::size_t>(total_));
@@ -119,6 +123,25 @@ class Packer {
       if (remaining_[static_cast<std::size_t>(k)] > 0) return k;
     }
     return kNone;
+  }
+
+  // The size a face is offered first: the largest unplaced one, except that complete
+  // discrete packing skips an interval that is ahead of the specimen's growth (a larger
+  // share of its particles placed than the share of the list's mass placed). Largest
+  // first alone uses the coarse grains up around the seed: the core packed denser than
+  // the shell grown from the fines left over, with size falling off with distance
+  // (docs/packing.md, "Discrete: coarse grains spread with the growth").
+  int offeredInterval() const {
+    if (options_.fill != PackingFill::Complete || options_.arrangement != Arrangement::Discrete)
+      return largestRemaining();
+    const double grown = placed_mass_ / std::max(total_mass_, 1e-300);
+    for (int k = 0; k < static_cast<int>(remaining_.size()); ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      if (remaining_[i] == 0) continue;
+      const double done = 1.0 - static_cast<double>(remaining_[i]) / static_cast<double>(asked_[i]);
+      if (done <= grown) return k;
+    }
+    return largestRemaining();
   }
 
   int smallestRemaining() const {
@@ -243,6 +266,7 @@ class Packer {
     grid_.insert(id, p, radius_[static_cast<std::size_t>(interval)]);
     front_u_ = std::max(front_u_, normalisedDistance(metric_, p));
     --remaining_[static_cast<std::size_t>(interval)];
+    placed_mass_ += list_.intervals[static_cast<std::size_t>(interval)].particle_mass;
     ++placed_;
     if (placed_ % kProgressEvery == 0) {
       if (options_.progress)
@@ -438,7 +462,7 @@ class Packer {
   // failure `smaller_may_fit` tells whether a finer size might still sit on the face.
   bool tryFace(const Face& f, bool& smaller_may_fit) {
     smaller_may_fit = false;
-    const int k = largestRemaining();
+    const int k = offeredInterval();
     if (k == kNone) return false;
     ++result_.faces_tried;
     Vec3 p;
@@ -556,7 +580,9 @@ class Packer {
   std::int64_t total_ = 0;
   std::int64_t placed_ = 0;
   bool cancelled_ = false;
-  double front_u_ = 0.0;  // outermost normalised distance of a placed centre
+  std::vector<std::int64_t> asked_;              // per interval
+  double placed_mass_ = 0.0, total_mass_ = 0.0;  // of the particles placed, of the list (kg)
+  double front_u_ = 0.0;                         // outermost normalised distance of a placed centre
   std::vector<Wall> walls_;
   std::vector<Face> faces_;
   FaceSet closed_;

@@ -159,8 +159,9 @@ class TestSequentialPacking : public QObject {
   }
 
   void layerWiseAndDiscreteDifferInArrangement() {
+    // Boxes at least three coarsest grains wide: in fewer, neither layers nor a mix form.
     for (const auto& [file, edge] :
-         {std::pair{"ng-cu2.0.json", 0.012}, std::pair{"wg-cu3.5.json", 0.01}}) {
+         {std::pair{"ng-cu2.0.json", 0.012}, std::pair{"wg-cu3.5.json", 0.014}}) {
       const Case c = preset(file, edge);
       PackingOptions la, da;
       la.arrangement = Arrangement::LayerWise;
@@ -171,13 +172,33 @@ class TestSequentialPacking : public QObject {
           pack(c, Arrangement::Discrete, PackingFill::Complete), c.container, 0.35, da);
       // Layer-wise: neighbours of similar size, size falling with distance from the centre.
       QVERIFY2(rl.measures.mean_abs_log_size_ratio < 0.8 * rd.measures.mean_abs_log_size_ratio,
-               qPrintable(QString("%1 vs %2")
+               qPrintable(QString("%1: %2 vs %3")
+                              .arg(file)
                               .arg(rl.measures.mean_abs_log_size_ratio)
                               .arg(rd.measures.mean_abs_log_size_ratio)));
       QVERIFY2(rl.measures.size_distance_correlation < rd.measures.size_distance_correlation - 0.1,
-               qPrintable(QString("%1 vs %2")
+               qPrintable(QString("%1: %2 vs %3")
+                              .arg(file)
                               .arg(rl.measures.size_distance_correlation)
                               .arg(rd.measures.size_distance_correlation)));
+    }
+  }
+
+  void discreteCompleteSpreadsTheCoarseGrains() {
+    // Complete discrete packing offers no interval ahead of the growth, so every size is
+    // spread from the centre to the walls: no size-distance correlation. (Largest first
+    // put the coarse grains round the seed: -0.35 here for NG. The evenness of core and
+    // shell is measured on the densified presets, docs/packing.md: these boxes are too
+    // small for it.)
+    for (const auto& [file, edge] :
+         {std::pair{"ng-cu2.0.json", 0.012}, std::pair{"wg-cu3.5.json", 0.014}}) {
+      const Case c = preset(file, edge);
+      PackingOptions o;
+      o.arrangement = Arrangement::Discrete;
+      const PackingResult r = pack(c, Arrangement::Discrete, PackingFill::Complete);
+      const PackingMeasures m = makePackingReport(r, c.container, 0.35, o).measures;
+      QVERIFY2(std::abs(m.size_distance_correlation) < 0.1,
+               qPrintable(QString("%1: %2").arg(file).arg(m.size_distance_correlation)));
     }
   }
 
