@@ -302,8 +302,15 @@ class TestMainWindow : public QObject {
     QTest::qWait(1500);
     keepScreenshot(w, "gui_compaction_live.png");
     w.pause(true);
-    QTest::qWait(200);  // let the worker reach its next check
-    const int held = w.progressBar()->value();
+    // The worker holds at its next check, which on a busy machine takes a while: wait
+    // until the bar has stopped (it must, or the pause does not hold), then see it stay.
+    int held = -1;
+    const auto stopped = [&] {
+      held = w.progressBar()->value();
+      QTest::qWait(300);
+      return w.progressBar()->value() == held;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(stopped(), 10000);
     QTest::qWait(500);
     QCOMPARE(w.progressBar()->value(), held);  // no progress while paused
     w.pause(false);
