@@ -182,6 +182,32 @@ study::StudyRun runCase(const study::StudyCase& c, const std::filesystem::path& 
   return run;
 }
 
+// The tables (and with `figures` the figures) of the runs so far; returns the summary.
+// Written after every run too, so a study interrupted in a long run has its tables.
+std::vector<study::CaseSummary> writeTables(const std::vector<study::StudyRun>& runs,
+                                            const study::StudyPlan& plan,
+                                            const std::filesystem::path& root, bool figures) {
+  std::vector<study::StudyRun> finished;
+  for (const study::StudyRun& r : runs)
+    if (r.compaction_end != "failed") finished.push_back(r);
+  const std::vector<study::CaseSummary> summary = study::summarise(finished);
+  writeTextFileAtomically((root / "study_runs.csv").string(), study::runsCsv(runs));
+  writeTextFileAtomically((root / "study_summary.csv").string(), study::summaryCsv(summary));
+  writeTextFileAtomically((root / "study_contributions.csv").string(),
+                          study::contributionsCsv(summary));
+  std::string md = "# Study results\n\nScale " + formatShort(plan.scale) +
+                   " of the presets' 20 mm box, " + std::to_string(plan.seeds) +
+                   " seed(s) per case; mean ± standard deviation over seeds.\n\n" +
+                   study::summaryMarkdown(summary);
+  if (figures) {
+    md += "\n";
+    for (const std::string& name : writeStudyFigures(summary, root.string()))
+      md += "![" + name + "](" + name + ")\n";
+  }
+  writeTextFileAtomically((root / "study.md").string(), md);
+  return summary;
+}
+
 }  // namespace
 
 int runStudyCommand(const Args& args) {
@@ -270,6 +296,7 @@ int runStudyCommand(const Args& args) {
       ++done_here;
     }
     runs.push_back(run);
+    if (!resumed && k + 1 < cases.size()) writeTables(runs, plan, root, false);
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double eta = done_here > 0 ? elapsed / done_here * double(cases.size() - k - 1) : 0.0;
@@ -284,24 +311,7 @@ int runStudyCommand(const Args& args) {
                      : "");
   }
 
-  std::vector<study::StudyRun> finished;
-  for (const study::StudyRun& r : runs)
-    if (r.compaction_end != "failed") finished.push_back(r);
-  const std::vector<study::CaseSummary> summary = study::summarise(finished);
-  writeTextFileAtomically((root / "study_runs.csv").string(), study::runsCsv(runs));
-  writeTextFileAtomically((root / "study_summary.csv").string(), study::summaryCsv(summary));
-  writeTextFileAtomically((root / "study_contributions.csv").string(),
-                          study::contributionsCsv(summary));
-  std::string md = "# Study results\n\nScale " + formatShort(plan.scale) +
-                   " of the presets' 20 mm box, " + std::to_string(plan.seeds) +
-                   " seed(s) per case; mean ± standard deviation over seeds.\n\n" +
-                   study::summaryMarkdown(summary);
-  if (figures) {
-    md += "\n";
-    for (const std::string& name : writeStudyFigures(summary, out))
-      md += "![" + name + "](" + name + ")\n";
-  }
-  writeTextFileAtomically((root / "study.md").string(), md);
+  const std::vector<study::CaseSummary> summary = writeTables(runs, plan, root, figures);
   std::fputs(study::summaryMarkdown(summary).c_str(), stdout);
   std::fprintf(
       stderr,
