@@ -75,13 +75,18 @@ ResultFile compactSpecimen(const Scene& scene, const ResultFile& specimen,
   }
   Progress progress("compact");
   oedometer::CompactionControl control;
-  control.progress = [&progress](const oedometer::CompactionProgress& p) {
+  const std::optional<double> ratio_limit = scene.stop.unbalanced_force;
+  control.progress = [&progress, ratio_limit](const oedometer::CompactionProgress& p) {
+    const std::string balance = ratio_limit ? ", unbalanced force ratio " +
+                                                  formatShort(p.unbalanced_force) + " (below " +
+                                                  formatShort(*ratio_limit) + " to settle)"
+                                            : std::string();
     progress.update(p.fraction, "t = " + formatShort(p.time) + " s of at most " +
                                     formatShort(p.time_limit) + " s, stage " +
                                     std::to_string(p.stage + 1) + "/" + std::to_string(p.stages) +
                                     ", piston " + formatShort(p.piston_stress) + " Pa of " +
                                     formatShort(p.target_stress) + " Pa, kinetic energy " +
-                                    formatShort(p.kinetic_energy) + " J");
+                                    formatShort(p.kinetic_energy) + " J" + balance);
   };
   auto last_checkpoint = std::chrono::steady_clock::now();
   if (checkpoints.path) {

@@ -240,11 +240,11 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
                             scene.stop.unbalanced_force);
   CompactionResult result;
   auto last_progress = std::chrono::steady_clock::now();
-  const auto reportProgress = [&](double done, double target) {
+  const auto reportProgress = [&](double done, double target, double ratio) {
     if (control.progress) {
       control.progress({done, sim.time(), time_limit, stage, static_cast<int>(levels.size()),
                         cell.stress(sim, cell.piston()), target, sim.kineticEnergy(),
-                        (cell.initialHeight() - cell.height(sim)) / cell.initialHeight()});
+                        (cell.initialHeight() - cell.height(sim)) / cell.initialHeight(), ratio});
     }
     if (control.live) control.live(sim);
   };
@@ -288,7 +288,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
       reportProgress(
           estimate.update(limitUsed(now), stage, std::abs(piston - target) <= o.tolerance * target,
                           now.kineticEnergy(), ratio),
-          target);
+          target, ratio);
     };
     const dem::EquilibriumResult loaded = dem::relaxToEquilibrium(sim, minimise);
     if (!loaded.status.ok) throw Error("compaction stopped: " + loaded.status.message);
@@ -420,7 +420,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     if ((control.progress || control.live) &&
         (ended || now - last_progress >= control.progress_every)) {
       last_progress = now;
-      reportProgress(ended && result.end == CompactionEnd::Settled ? 1.0 : done, target);
+      reportProgress(ended && result.end == CompactionEnd::Settled ? 1.0 : done, target, ratio);
     }
   }
   if (!ended) {

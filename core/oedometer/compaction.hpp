@@ -57,6 +57,9 @@ struct CompactionProgress {
   double target_stress = 0.0;    ///< Pa
   double kinetic_energy = 0.0;   ///< J
   double vertical_strain = 0.0;  ///< (H0 - H) / H0, > 0 compressed (-).
+  /// Unbalanced force ratio at the last check (-), which must fall below
+  /// stop.unbalanced_force to settle; 0 when the scene does not use that criterion.
+  double unbalanced_force = 0.0;
 };
 
 /// Everything a compaction carries on: the simulation and where the loading is. Resuming

@@ -108,6 +108,11 @@ class TestCompaction : public QObject {
       if (seen[k].stage == 1) QVERIFY2(seen[k].fraction >= 0.5, qPrintable(QString::number(k)));
     }
     QCOMPARE(seen.back().fraction, 1.0);
+    // Settled: the last check's unbalanced force ratio was measured and below its limit.
+    QVERIFY(scene.stop.unbalanced_force.has_value());
+    QVERIFY2(seen.back().unbalanced_force > 0.0 &&
+                 seen.back().unbalanced_force < *scene.stop.unbalanced_force,
+             qPrintable(QString::number(seen.back().unbalanced_force)));
     const double time_share = r.series.time.back() / scene.time.t_end;
     QVERIFY2(time_share < 0.5, qPrintable(QString::number(time_share)));
     QVERIFY(std::any_of(seen.begin(), seen.end(), [&](const CompactionProgress& p) {
