@@ -141,7 +141,6 @@ study::StudyRun runCase(const study::StudyCase& c, const std::filesystem::path& 
   const auto start = std::chrono::steady_clock::now();
   study::StudyRun run;
   run.study_case = c;
-  ensureDirectory(dir.string());
   const std::string specimen_path = (dir / "specimen.h5").string();
   if (std::filesystem::exists(specimen_path)) {
     std::fprintf(stderr, "study: %s: the packed specimen of an earlier start, %s\n",

@@ -50,7 +50,7 @@ struct CompactionProgress {
   /// most 0.99.
   double fraction = 0.0;
   double time = 0.0;             ///< s
-  double time_limit = 0.0;       ///< The scene's time.t_end, where the run stops anyway (s).
+  double time_limit = 0.0;       ///< Where the run stops anyway: t_end in whole steps (s).
   int stage = 0;                 ///< Current stage, from 0.
   int stages = 1;                ///< Number of stages.
   double piston_stress = 0.0;    ///< Pa

@@ -83,10 +83,8 @@ class Packer {
       radius_.push_back(0.5 * c.interval.d);
     }
     total_ = list.total_count;
-    for (const IntervalCount& c : list.intervals) {
-      asked_.push_back(c.count);
+    for (const IntervalCount& c : list.intervals)
       total_mass_ += static_cast<double>(c.count) * c.particle_mass;
-    }
     buildWalls();
     result_.particles.position.reserve(static_cast<std::size_t>(total_));
     result_.particles.radius.reserve(static_cast<std::size_t>(total_));
@@ -138,7 +136,8 @@ class Packer {
     for (int k = 0; k < static_cast<int>(remaining_.size()); ++k) {
       const auto i = static_cast<std::size_t>(k);
       if (remaining_[i] == 0) continue;
-      const double done = 1.0 - static_cast<double>(remaining_[i]) / static_cast<double>(asked_[i]);
+      const double done =
+          1.0 - static_cast<double>(remaining_[i]) / static_cast<double>(list_.intervals[i].count);
       if (done <= grown) return k;
     }
     return largestRemaining();
@@ -580,7 +579,6 @@ class Packer {
   std::int64_t total_ = 0;
   std::int64_t placed_ = 0;
   bool cancelled_ = false;
-  std::vector<std::int64_t> asked_;              // per interval
   double placed_mass_ = 0.0, total_mass_ = 0.0;  // of the particles placed, of the list (kg)
   double front_u_ = 0.0;                         // outermost normalised distance of a placed centre
   std::vector<Wall> walls_;
