@@ -20,6 +20,7 @@ configure_file(scene/study_presets.hpp.in
 
 add_library(soilfabric_core STATIC
   common/error.cpp
+  common/eta_estimate.cpp
   common/number_format.cpp
   analysis/fabric_analysis.cpp
   analysis/fabric_report.cpp

@@ -42,6 +42,8 @@ soilfabric_add_qtest(test_fabric_analysis SOURCES core/test_fabric_analysis.cpp
   LIBS soilfabric_core LABELS unit validation)
 soilfabric_add_qtest(test_study SOURCES core/test_study.cpp
   LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_eta_estimate SOURCES core/test_eta_estimate.cpp
+  LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_recorded_frame SOURCES core/test_recorded_frame.cpp
   LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_compaction SOURCES validation/test_compaction.cpp

@@ -444,16 +444,14 @@ void MainWindow::onProgress(const QString& stage, double fraction, const QString
   if (stage != current_stage_) {
     current_stage_ = stage;
     stage_clock_.start();
+    stage_eta_ = EtaEstimate();
   }
   stage_label_->setText(stage);
   progress_->setValue(static_cast<int>(1000 * fraction));
   QString eta;
-  const double elapsed = stage_clock_.elapsed() / 1000.0;
-  if (fraction > 0.01 && fraction < 1.0) {
-    // The compaction's fraction is of its time limit, so its estimate is an upper bound.
-    const double left = elapsed * (1.0 - fraction) / fraction;
-    eta = (stage == "compaction" ? tr(", at most %1 s left") : tr(", about %1 s left"))
-              .arg(left, 0, 'f', 0);
+  if (fraction < 1.0) {
+    const std::optional<double> left = stage_eta_.update(fraction, stage_clock_.elapsed() / 1000.0);
+    eta = left ? tr(", about %1 s left").arg(*left, 0, 'f', 0) : tr(", time left unknown");
   }
   eta_label_->setText(text + eta);
 }

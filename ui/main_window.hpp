@@ -11,6 +11,7 @@
 #include <QString>
 #include <QThread>
 
+#include "common/eta_estimate.hpp"
 #include "pipeline_worker.hpp"
 #include "scene/scene.hpp"
 
@@ -118,6 +119,7 @@ class MainWindow : public QMainWindow {
   bool running_ = false;
   QString current_stage_;
   QElapsedTimer stage_clock_;
+  EtaEstimate stage_eta_;  // time left of the current stage
   Scene scene_;
   QString scene_name_;
   ResultPointer specimen_, state_;

@@ -17,10 +17,9 @@ void Progress::update(double fraction, const std::string& detail) {
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const int percent = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 100.0);
-  // Extrapolating from under 1 % is noise (a densification's first 50 steps gave 27,611 s).
   char eta[32] = "ETA unknown";
-  if (fraction >= 0.01)
-    std::snprintf(eta, sizeof eta, "ETA %.1f s", elapsed * (1.0 - fraction) / fraction);
+  if (const std::optional<double> left = eta_.update(fraction, elapsed))
+    std::snprintf(eta, sizeof eta, "ETA %.1f s", *left);
   if (terminal_) {
     if (std::chrono::duration<double>(now - last_).count() < 0.1 && percent < 100) return;
     const int filled = percent * 30 / 100;

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <string>
 
+#include "common/eta_estimate.hpp"
+
 namespace soilfabric::cli {
 
 class Progress {
@@ -21,6 +23,7 @@ class Progress {
   bool terminal_ = false;
   std::chrono::steady_clock::time_point start_, last_;
   int last_percent_ = -1;
+  EtaEstimate eta_;
 };
 
 }  // namespace soilfabric::cli

@@ -54,6 +54,7 @@ void writeCheckpointFile(const std::string& path, const CheckpointFile& checkpoi
     hdf5::writeDoubleAttribute(file.get(), "settled_checks", c.settled_checks);
     hdf5::writeDoubleAttribute(file.get(), "next_output", static_cast<double>(c.next_output));
     hdf5::writeDoubleAttribute(file.get(), "next_check", static_cast<double>(c.next_check));
+    hdf5::writeDoubleAttribute(file.get(), "minimised_at", static_cast<double>(c.minimised_at));
     hdf5::writeDoubleAttribute(file.get(), "quasi_static_steps",
                                static_cast<double>(c.quasi_static_steps));
     hdf5::writeDoubleAttribute(file.get(), "quasi_static_minimisations",
@@ -122,6 +123,10 @@ CheckpointFile readCheckpointFile(const std::string& path) {
   c.settled_checks = static_cast<int>(readCount(file.get(), "settled_checks", path));
   c.next_output = readCount(file.get(), "next_output", path);
   c.next_check = readCount(file.get(), "next_check", path);
+  // Checkpoints of builds before the confirmation window: it starts again on resuming.
+  c.minimised_at = hdf5::attributeExists(file.get(), "minimised_at")
+                       ? readCount(file.get(), "minimised_at", path)
+                       : c.next_check - oedometer::kSettlingCheckEvery;
   // Checkpoints of builds before quasi-static loading have none: they loaded dynamically.
   if (hdf5::attributeExists(file.get(), "quasi_static_steps"))
     c.quasi_static_steps = readCount(file.get(), "quasi_static_steps", path);

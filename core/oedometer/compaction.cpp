@@ -332,12 +332,14 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
   };
   // A stage begun: after a quasi-static loading, a sample of its end, and the output and
   // check schedule carried on from where the minimisation stopped.
+  std::int64_t minimised_at = from != nullptr ? from->minimised_at : 0;
   const auto beginStage = [&] {
     const std::int64_t before = sim.stepCount();
     if (!startStage()) {
       cancelled();
       return;
     }
+    minimised_at = sim.stepCount();
     if (sim.stepCount() == before) return;
     sampleNow();
     const std::int64_t every = length.output_every;
@@ -385,8 +387,10 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     const bool stress_held =
         o.mode == PistonMode::Stress ? std::abs(piston - target) <= o.tolerance * target : holding;
     settled_checks = stress_held && calm && balanced ? settled_checks + 1 : 0;
-    if (o.loading == Loading::QuasiStatic &&
-        kinetic > kCollapseEnergy * scene.stop.kinetic_energy) {
+    const bool collapsing = kinetic > kCollapseEnergy * scene.stop.kinetic_energy;
+    const bool unconfirmed =
+        settled_checks == 0 && sim.stepCount() - minimised_at >= kConfirmChecks * kCheckEvery;
+    if (o.loading == Loading::QuasiStatic && (collapsing || unconfirmed)) {
       beginStage();
       if (ended) break;
       continue;
@@ -413,8 +417,9 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     }
     if (!ended && control.checkpoint && control.checkpoint_due && control.checkpoint_due()) {
       control.checkpoint({sim.checkpoint(), stage, holding, settled_checks, next_output, next_check,
-                          result.quasi_static_steps, result.quasi_static_minimisations,
-                          result.series, frames.frames, frames.outputs_per_frame});
+                          minimised_at, result.quasi_static_steps,
+                          result.quasi_static_minimisations, result.series, frames.frames,
+                          frames.outputs_per_frame});
     }
     const auto now = std::chrono::steady_clock::now();
     if ((control.progress || control.live) &&

@@ -33,6 +33,11 @@ inline constexpr std::size_t kPistonWall = 5;  ///< Piston of a box cell.
 /// hold at kSettledChecks checks in a row. Exported decks (io/lammps_deck.hpp) use the same.
 inline constexpr std::int64_t kSettlingCheckEvery = 200;
 inline constexpr int kSettledChecks = 5;
+/// Quasi-static loading: a minimised state that holds settles at the first kSettledChecks
+/// checks of the scene's dynamics (13 of the 14 presets' runs of 2026-12-20). One not
+/// settled after this many checks is still on its way (a loose specimen creeping under its
+/// load, its unbalanced force ratio at 0.033 for ten minutes), and is minimised again.
+inline constexpr int kConfirmChecks = 5 * kSettledChecks;
 
 /// Why a compaction ended.
 enum class CompactionEnd {
@@ -71,6 +76,7 @@ struct CompactionCheckpoint {
   int settled_checks = 0;               ///< Settling checks passed in a row.
   std::int64_t next_output = 0;         ///< Step of the next stored sample.
   std::int64_t next_check = 0;          ///< Step of the next settling check.
+  std::int64_t minimised_at = 0;        ///< Step at which the stage's loading last ended.
   std::int64_t quasi_static_steps = 0;  ///< Steps of quasi-static loading so far.
   int quasi_static_minimisations = 0;   ///< Its minimisations so far.
   TimeSeries series;                    ///< Samples so far.

@@ -209,6 +209,42 @@ class TestCompaction : public QObject {
     QVERIFY(two.end_reason.find("minimisations") != std::string::npos);
   }
 
+  void quasiStaticLoadingMinimisesAgainWhenTheConfirmationDoesNotSettle() {
+    // An unbalanced force limit no rounded state reaches: every kConfirmChecks checks
+    // of the scene's dynamics without settling, the stage is minimised again.
+    Scene scene = oedometerScene();
+    scene.contact.restitution.reset();  // the method's gn: restitution about 0.99
+    scene.oedometer->loading = Loading::QuasiStatic;
+    scene.stop.unbalanced_force = 1e-300;
+    constexpr std::int64_t window = kConfirmChecks * kSettlingCheckEvery;
+    scene.time.steps = 3 * window + 2 * kSettlingCheckEvery;
+    const CompactionResult r = compact(cubicStack(), scene);
+    QVERIFY2(r.end == CompactionEnd::TimeLimit, r.end_reason.c_str());
+    const std::int64_t confirming = r.steps - r.quasi_static_steps;
+    QVERIFY2(confirming >= 3 * window, qPrintable(QString("%1 steps").arg(confirming)));
+    QVERIFY2(r.quasi_static_minimisations == 1 + confirming / window,
+             qPrintable(QString("%1 minimisations in %2 confirming steps")
+                            .arg(r.quasi_static_minimisations)
+                            .arg(confirming)));
+  }
+
+  void quasiStaticLoadingMinimisesAgainWhenTheEnergyRises() {
+    // A kinetic energy limit the dynamics pass at once (a collapse, as far as the stage can
+    // tell): every check after a minimisation begins another.
+    Scene scene = oedometerScene();
+    scene.oedometer->loading = Loading::QuasiStatic;
+    scene.stop.kinetic_energy = 1e-40;
+    scene.time.steps = 10 * kSettlingCheckEvery;
+    const CompactionResult r = compact(cubicStack(), scene);
+    QVERIFY2(r.end == CompactionEnd::TimeLimit, r.end_reason.c_str());
+    const std::int64_t confirming = r.steps - r.quasi_static_steps;
+    QVERIFY2(r.quasi_static_minimisations >= confirming / kSettlingCheckEvery,
+             qPrintable(QString("%1 minimisations in %2 confirming steps")
+                            .arg(r.quasi_static_minimisations)
+                            .arg(confirming)));
+    QVERIFY(r.quasi_static_minimisations >= 2);
+  }
+
   void quasiStaticLoadingCanBeCancelled() {
     std::atomic<bool> cancel{false};
     CompactionControl control;

@@ -1,0 +1,25 @@
+#include "common/eta_estimate.hpp"
+
+#include <algorithm>
+
+namespace soilfabric {
+
+namespace {
+// Extrapolating from under 1 % is noise (a densification's first 50 steps gave 27,611 s).
+constexpr double kLeastFraction = 0.01;
+}  // namespace
+
+std::optional<double> EtaEstimate::update(double fraction, double elapsed) {
+  if (fraction >= 1.0) return 0.0;
+  if (fraction > last_fraction_) {
+    last_fraction_ = fraction;
+    last_rise_at_ = elapsed;
+    left_at_last_rise_ = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+  }
+  if (last_fraction_ < kLeastFraction) return std::nullopt;
+  const double since = elapsed - last_rise_at_;
+  if (since > left_at_last_rise_) return std::nullopt;
+  return std::max(0.0, left_at_last_rise_ - since);
+}
+
+}  // namespace soilfabric

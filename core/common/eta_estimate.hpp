@@ -1,0 +1,24 @@
+#pragma once
+/// \file
+/// Time left of a task that reports the fraction it has done, for progress bars.
+
+#include <optional>
+
+namespace soilfabric {
+
+/// Extrapolates the time left from the fraction done at the rate so far. It gives no
+/// estimate when that would be noise (under 1 % done) or has been disproved: the fraction
+/// has not risen for longer than the estimate made when it last rose (a compaction's
+/// settling, shown at 99 % until its end, had said "ETA 0.8 s" for minutes).
+class EtaEstimate {
+ public:
+  /// `fraction` done (0..1) after `elapsed` seconds; returns the seconds left, if known.
+  std::optional<double> update(double fraction, double elapsed);
+
+ private:
+  double last_fraction_ = -1.0;
+  double last_rise_at_ = 0.0;       // s
+  double left_at_last_rise_ = 0.0;  // s
+};
+
+}  // namespace soilfabric

@@ -1,0 +1,46 @@
+// The time left shown beside progress bars: extrapolated at the rate so far, and withdrawn
+// once a stalled fraction has outlived its own estimate.
+#include <QtTest>
+
+#include "common/eta_estimate.hpp"
+
+using namespace soilfabric;
+
+class TestEtaEstimate : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void extrapolatesAtTheRateSoFar() {
+    EtaEstimate eta;
+    QCOMPARE(eta.update(0.25, 10.0).value(), 30.0);
+    QCOMPARE(eta.update(0.5, 20.0).value(), 20.0);
+    QCOMPARE(eta.update(1.0, 40.0).value(), 0.0);
+  }
+
+  void underOnePercentIsUnknown() {
+    EtaEstimate eta;
+    QVERIFY(!eta.update(0.0, 1.0).has_value());
+    QVERIFY(!eta.update(0.005, 2.0).has_value());
+    QVERIFY(eta.update(0.02, 2.0).has_value());
+  }
+
+  void aStalledFractionCountsDownThenIsUnknown() {
+    EtaEstimate eta;
+    QCOMPARE(eta.update(0.99, 99.0).value(), 1.0);
+    QCOMPARE(eta.update(0.99, 99.5).value(), 0.5);
+    // The estimate has passed with no progress: it was wrong, so none is shown.
+    QVERIFY(!eta.update(0.99, 101.0).has_value());
+    QVERIFY(!eta.update(0.99, 500.0).has_value());
+    // Progress again gives an estimate again.
+    QVERIFY(eta.update(0.995, 600.0).has_value());
+  }
+
+  void aFallingFractionKeepsTheLastRise() {
+    EtaEstimate eta;
+    QCOMPARE(eta.update(0.5, 10.0).value(), 10.0);
+    QCOMPARE(eta.update(0.4, 12.0).value(), 8.0);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestEtaEstimate)
+#include "test_eta_estimate.moc"
