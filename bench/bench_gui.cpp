@@ -82,7 +82,10 @@ int main(int argc, char** argv) {
   ui::MainWindow window;
   window.resize(1400, 900);
   window.show();
-  QTest::qWaitForWindowExposed(&window);
+  if (!QTest::qWaitForWindowExposed(&window)) {
+    std::fprintf(stderr, "bench_gui: the window was never shown (no display?)\n");
+    return 1;
+  }
   for (int i = 1; i < argc; ++i) measureLiveView(window, argv[i]);
 
   // Event-loop latency while the default scene compacts: a 10 ms timer's lateness.

@@ -13,6 +13,7 @@
 #include "cli/stages.hpp"
 #include "cli/study_figures.hpp"
 #include "common/error.hpp"
+#include "common/eta_estimate.hpp"
 #include "common/number_format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/fabric_report_json.hpp"
@@ -269,7 +270,17 @@ int runStudyCommand(const Args& args) {
   std::vector<study::StudyRun> runs;
   std::vector<std::string> failures;
   const auto start = std::chrono::steady_clock::now();
-  int done_here = 0;
+  // The time left, from the time per particle of the runs done here (a WG Cu 3.5 run has
+  // 3.5 times the grains of an NG Cu 2.0 one and took 7 times as long; by runs alone the
+  // estimate had been 613 s with 40 minutes to go), over the unfinished runs.
+  double particles_done_here = 0.0;
+  const auto secondsLeft = [&](std::size_t after, double elapsed) {
+    double left = 0.0;
+    for (std::size_t j = after + 1; j < cases.size(); ++j)
+      if (!std::filesystem::exists(root / "runs" / cases[j].runName() / "run.json"))
+        left += static_cast<double>(cases[j].particles);
+    return elapsed / particles_done_here * left;
+  };
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const study::StudyCase& c = cases[k];
     const std::filesystem::path dir = root / "runs" / c.runName();
@@ -292,22 +303,20 @@ int runStudyCommand(const Args& args) {
         runs.push_back(run);
         continue;
       }
-      ++done_here;
+      particles_done_here += static_cast<double>(c.particles);
     }
     runs.push_back(run);
     if (!resumed && k + 1 < cases.size()) writeTables(runs, plan, root, false);
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double eta = done_here > 0 ? elapsed / done_here * double(cases.size() - k - 1) : 0.0;
+    const double left = particles_done_here > 0.0 ? secondsLeft(k, elapsed) : 0.0;
     std::fprintf(stderr,
                  "study: %zu/%zu %s%s: %lld particles, %s, PF %.1f %% by number, %.1f %% by mass "
                  "(%.0f s)%s\n",
                  k + 1, cases.size(), c.runName().c_str(), resumed ? " (done before)" : "",
                  static_cast<long long>(run.particles), run.compaction_end.c_str(),
                  100 * run.pf_fraction_number, 100 * run.pf_fraction_mass, run.seconds,
-                 done_here > 0 && k + 1 < cases.size()
-                     ? (", about " + formatShort(eta) + " s left").c_str()
-                     : "");
+                 left > 0.0 ? (", about " + formatDuration(left) + " left").c_str() : "");
   }
 
   const std::vector<study::CaseSummary> summary = writeTables(runs, plan, root, figures);

@@ -1,6 +1,8 @@
 #include "common/eta_estimate.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace soilfabric {
 
@@ -20,6 +22,20 @@ std::optional<double> EtaEstimate::update(double fraction, double elapsed) {
   const double since = elapsed - last_rise_at_;
   if (since > left_at_last_rise_) return std::nullopt;
   return std::max(0.0, left_at_last_rise_ - since);
+}
+
+std::string formatDuration(double seconds) {
+  char text[32];
+  if (!(seconds < 99.5)) {
+    const double minutes = seconds / 60.0;
+    if (minutes < 99.5)
+      std::snprintf(text, sizeof text, "%.0f min", minutes);
+    else
+      std::snprintf(text, sizeof text, "%.1f h", minutes / 60.0);
+  } else {
+    std::snprintf(text, sizeof text, "%.0f s", std::max(seconds, 0.0));
+  }
+  return text;
 }
 
 }  // namespace soilfabric

@@ -3,6 +3,7 @@
 /// Time left of a task that reports the fraction it has done, for progress bars.
 
 #include <optional>
+#include <string>
 
 namespace soilfabric {
 
@@ -20,5 +21,8 @@ class EtaEstimate {
   double last_rise_at_ = 0.0;       // s
   double left_at_last_rise_ = 0.0;  // s
 };
+
+/// A duration (s) as a person reads a time left: "45 s", "12 min", "2.5 h".
+std::string formatDuration(double seconds);
 
 }  // namespace soilfabric

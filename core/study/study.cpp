@@ -72,6 +72,7 @@ std::vector<StudyCase> planStudy(const StudyPlan& plan) {
           c.scene.specimen.seed = static_cast<std::uint64_t>(seed);
           c.cu = gsd.cu;
           c.grading = gradingClassName(gsd.grading_class);
+          c.particles = gsd.list.total_count;
           cases.push_back(std::move(c));
         }
       }

@@ -16,10 +16,11 @@ namespace soilfabric::study {
 
 /// One run of the study.
 struct StudyCase {
-  std::string preset;   ///< e.g. "ng-cu2.0"
-  Scene scene;          ///< The preset with the case's arrangement, fill, seed and scale.
-  double cu = 0.0;      ///< Uniformity coefficient of the preset (-).
-  std::string grading;  ///< "NG" or "WG".
+  std::string preset;          ///< e.g. "ng-cu2.0"
+  Scene scene;                 ///< The preset with the case's arrangement, fill, seed and scale.
+  double cu = 0.0;             ///< Uniformity coefficient of the preset (-).
+  std::string grading;         ///< "NG" or "WG".
+  std::int64_t particles = 0;  ///< In its particle list: what the packing is asked for (-).
   /// "ng-cu2.0_layer-wise_complete" (the case, without the seed).
   std::string caseName() const;
   /// caseName() + "_seed-N".

@@ -1,5 +1,5 @@
-// The time left shown beside progress bars: extrapolated at the rate so far, and withdrawn
-// once a stalled fraction has outlived its own estimate.
+// The time left shown beside progress bars: extrapolated at the rate so far, withdrawn
+// once a stalled fraction has outlived its own estimate, and written as a person reads it.
 #include <QtTest>
 
 #include "common/eta_estimate.hpp"
@@ -39,6 +39,16 @@ class TestEtaEstimate : public QObject {
     EtaEstimate eta;
     QCOMPARE(eta.update(0.5, 10.0).value(), 10.0);
     QCOMPARE(eta.update(0.4, 12.0).value(), 8.0);
+  }
+
+  void durationsReadAsTimesLeft() {
+    QCOMPARE(formatDuration(0.0), std::string("0 s"));
+    QCOMPARE(formatDuration(45.4), std::string("45 s"));
+    QCOMPARE(formatDuration(99.0), std::string("99 s"));
+    QCOMPARE(formatDuration(613.0), std::string("10 min"));
+    QCOMPARE(formatDuration(2400.0), std::string("40 min"));
+    QCOMPARE(formatDuration(9000.0), std::string("2.5 h"));
+    QCOMPARE(formatDuration(-3.0), std::string("0 s"));
   }
 };
 
