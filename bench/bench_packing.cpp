@@ -42,10 +42,15 @@ int main(int argc, char** argv) {
   const PackingReport r =
       makePackingReport(result, scene.specimen.container, scene.specimen.porosity, options);
   const PackingMeasures& m = r.measures;
-  std::printf("| %lld | %s | %s | %.3f | %.0f | %.1f | %.1f | %.4f | %.3f / %.3f / %.3f | %.3f |\n",
+  const auto region = [](const std::optional<double>& p) {
+    char text[16] = "-";  // the wall layer covers the region
+    if (p) std::snprintf(text, sizeof text, "%.3f", *p);
+    return std::string(text);
+  };
+  std::printf("| %lld | %s | %s | %.3f | %.0f | %.1f | %.1f | %.4f | %s / %s / %s | %.3f |\n",
               static_cast<long long>(gsd.list.total_count), argv[3], argv[4], t.median_s, rss,
               100.0 * r.placedFractionNumber(), 100.0 * r.placedFractionMass(), m.porosity,
-              m.core_porosity, m.shell_porosity, m.wall_layer_porosity,
-              r.specimen_height / r.container_height);
+              region(m.core_porosity).c_str(), region(m.shell_porosity).c_str(),
+              region(m.wall_layer_porosity).c_str(), r.specimen_height / r.container_height);
   return 0;
 }

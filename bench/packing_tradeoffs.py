@@ -84,11 +84,13 @@ def main():
             scene["specimen"]["densify"] = densify
             name = "i%d-%s-%s" % (intervals, fill, "d" if densify else "g")
             seconds, r, d_error = run(cli, scene, work, name)
-            print("| %d | %s | %s | %.2f | %d of %d | %.1f %% | %.1f %% | %.3f | %.3f / %.3f / %.3f |"
+            # A region the wall layer covers has no porosity (null).
+            region = lambda p: "-" if p is None else "%.3f" % p
+            print("| %d | %s | %s | %.2f | %d of %d | %.1f %% | %.1f %% | %.3f | %s / %s / %s |"
                   % (intervals, fill, "yes" if densify else "no", seconds, r["placed"],
                      r["asked"], 100.0 * r["placed_fraction_mass"], 100.0 * d_error,
-                     r["porosity"], r["core_porosity"], r["shell_porosity"],
-                     r["wall_layer_porosity"]), flush=True)
+                     r["porosity"], region(r["core_porosity"]), region(r["shell_porosity"]),
+                     region(r["wall_layer_porosity"])), flush=True)
             rows.append((intervals, fill, densify, seconds, 100.0 * d_error,
                          abs(r["porosity"] - r["target_porosity"])))
     plot(rows, os.path.join(work, "packing-tradeoffs.png"))

@@ -205,9 +205,15 @@ void printPackingSummary(const PackingReport& r, std::FILE* to) {
                  r.densification.released_energy);
     std::fprintf(to, "\n");
   }
-  std::fprintf(to, "Porosity: %.4f overall (target %.4g); core %.4f, shell %.4f, wall layer %.4f\n",
-               m.porosity, r.target_porosity, m.core_porosity, m.shell_porosity,
-               m.wall_layer_porosity);
+  // A region the wall layer covers has no porosity of its own.
+  const auto region = [](const std::optional<double>& p) {
+    char text[48] = "none (within the wall layer)";
+    if (p) std::snprintf(text, sizeof text, "%.4f", *p);
+    return std::string(text);
+  };
+  std::fprintf(to, "Porosity: %.4f overall (target %.4g); core %s, shell %s, wall layer %s\n",
+               m.porosity, r.target_porosity, region(m.core_porosity).c_str(),
+               region(m.shell_porosity).c_str(), region(m.wall_layer_porosity).c_str());
   std::fprintf(to, "Profile (centre -> wall):");
   for (const PorosityShell& s : m.profile) std::fprintf(to, " %.3f", s.porosity);
   std::fprintf(to, "\nWorst overlap: %.3g m (%.3g of the smaller radius)\n", m.worst_overlap,

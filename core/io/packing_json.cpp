@@ -1,5 +1,7 @@
 #include "io/packing_json.hpp"
 
+#include "common/json_optional.hpp"
+
 namespace soilfabric {
 
 nlohmann::json packingReportToJson(const PackingReport& r) {
@@ -36,9 +38,9 @@ nlohmann::json packingReportToJson(const PackingReport& r) {
             {"unbalanced_force", r.densification.unbalanced_force},
             {"released_energy", r.densification.released_energy}}},
           {"porosity", m.porosity},
-          {"core_porosity", m.core_porosity},
-          {"shell_porosity", m.shell_porosity},
-          {"wall_layer_porosity", m.wall_layer_porosity},
+          {"core_porosity", optionalToJson(m.core_porosity)},
+          {"shell_porosity", optionalToJson(m.shell_porosity)},
+          {"wall_layer_porosity", optionalToJson(m.wall_layer_porosity)},
           {"porosity_profile", profile},
           {"worst_overlap", m.worst_overlap},
           {"worst_overlap_relative", m.worst_overlap_relative},

@@ -108,8 +108,9 @@ void measureProfile(const ParticleSet& ps, const SphereGrid& grid, const Contain
         {static_cast<double>(b) / shells, static_cast<double>(b + 1) / shells,
          total[i] > 0 ? 1.0 - static_cast<double>(solid[i]) / static_cast<double>(total[i]) : 1.0});
   }
-  const auto porosityOf = [](const std::int64_t* r) {
-    return r[0] > 0 ? 1.0 - static_cast<double>(r[1]) / static_cast<double>(r[0]) : 1.0;
+  const auto porosityOf = [](const std::int64_t* r) -> std::optional<double> {
+    if (r[0] == 0) return std::nullopt;  // no sample point falls in the region
+    return 1.0 - static_cast<double>(r[1]) / static_cast<double>(r[0]);
   };
   m.core_porosity = porosityOf(core);
   m.shell_porosity = porosityOf(shell);

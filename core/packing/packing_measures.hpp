@@ -4,6 +4,7 @@
 /// overlap, and the arrangement measures that tell layer-wise from discrete packings.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "geometry/container.hpp"
@@ -22,9 +23,14 @@ struct PorosityShell {
 struct PackingMeasures {
   double porosity = 0.0;  ///< 1 - solid volume / container volume (-).
   std::vector<PorosityShell> profile;
-  double core_porosity = 0.0;   ///< Porosity where u <= 0.5 (-).
-  double shell_porosity = 0.0;  ///< u > 0.5, but farther than one largest diameter from a wall (-).
-  double wall_layer_porosity = 0.0;        ///< Within one largest diameter of a wall (-).
+  /// Porosity where u <= 0.5 but farther than one largest diameter from a wall (-); none
+  /// when the wall layer covers that region (a box a few largest grains wide).
+  std::optional<double> core_porosity;
+  /// Porosity where u > 0.5 but farther than one largest diameter from a wall (-); none
+  /// when the wall layer covers that region (the 10 mm box of NG Cu 2.5, grains to 2.7 mm).
+  std::optional<double> shell_porosity;
+  /// Within one largest diameter of a wall (-); none only if no sample point falls there.
+  std::optional<double> wall_layer_porosity;
   double worst_overlap = 0.0;              ///< Largest overlap between two spheres (m).
   double worst_overlap_relative = 0.0;     ///< The same over the smaller radius of the pair (-).
   std::int64_t touching_pairs = 0;         ///< Pairs with |gap| <= 1e-7 (r_i + r_j) (-).

@@ -1,12 +1,12 @@
 #include "scene/scene_writer.hpp"
 
+#include "common/json_optional.hpp"
+
 namespace soilfabric {
 
 namespace {
 
 using nlohmann::json;
-
-json optionalToJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
 json containerToJson(const Container& c) {
   if (c.shape() == Container::Shape::Box) {

@@ -46,7 +46,7 @@ std::vector<StudyCase> planStudy(const StudyPlan& plan) {
       if (p.name == name) preset = &p;
     if (!preset) {
       std::string allowed = "one of";
-      for (const StudyPreset& p : kStudyPresets) allowed += " " + std::string(p.name);
+      for (const StudyPreset& p : kStudyPresets) (allowed += ' ') += p.name;
       throw InputError::field("--presets", name, allowed);
     }
     Scene base = parseScene(preset->json, name);

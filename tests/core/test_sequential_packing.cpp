@@ -341,6 +341,21 @@ class TestSequentialPacking : public QObject {
     }
   }
 
+  void regionsTheWallLayerCoversHaveNoPorosity() {
+    // One 3 mm grain at the centre. The wall layer is one largest diameter thick, so a
+    // 10 mm box has no shell (u > 0.5 lies within 3 mm of a wall) and a 20 mm box has one,
+    // empty of grains: porosity 1, which is not the same as none.
+    ParticleSet one;
+    one.add(Vec3::Zero(), 1.5e-3, 2650.0, 0);
+    const PackingMeasures small = measurePacking(one, Container::box(Vec3::Constant(0.01)), 10, 40);
+    QVERIFY(!small.shell_porosity.has_value());
+    QVERIFY(small.core_porosity.has_value() && *small.core_porosity < 1.0);
+    QCOMPARE(small.wall_layer_porosity.value_or(-1.0), 1.0);
+    const PackingMeasures large = measurePacking(one, Container::box(Vec3::Constant(0.02)), 10, 40);
+    QCOMPARE(large.shell_porosity.value_or(-1.0), 1.0);
+    QVERIFY(large.core_porosity.has_value() && *large.core_porosity < 1.0);
+  }
+
   void seedThatDoesNotFitIsAnInputError() {
     // A tetrahedron of four 3 mm grains is at least 1.7 diameters thick in any direction,
     // so it cannot stand in a 3.5 mm slot, though one grain fits the slot's width.
