@@ -12,11 +12,19 @@ constexpr double kLeastFraction = 0.01;
 }  // namespace
 
 std::optional<double> EtaEstimate::update(double fraction, double elapsed) {
-  if (fraction >= 1.0) return 0.0;
+  if (fraction < last_fraction_) {  // a new phase: the packing's densification after placing
+    *this = EtaEstimate();
+    phase_start_ = elapsed;
+  }
+  if (fraction >= 1.0) {
+    last_fraction_ = 1.0;
+    return 0.0;
+  }
   if (fraction > last_fraction_) {
     last_fraction_ = fraction;
     last_rise_at_ = elapsed;
-    left_at_last_rise_ = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+    left_at_last_rise_ =
+        fraction > 0.0 ? (elapsed - phase_start_) * (1.0 - fraction) / fraction : 0.0;
   }
   if (last_fraction_ < kLeastFraction) return std::nullopt;
   const double since = elapsed - last_rise_at_;

@@ -35,10 +35,14 @@ class TestEtaEstimate : public QObject {
     QVERIFY(eta.update(0.995, 600.0).has_value());
   }
 
-  void aFallingFractionKeepsTheLastRise() {
+  void aFallingFractionBeginsANewPhase() {
+    // The packing: placement to 100 %, then the densification from 0 %.
     EtaEstimate eta;
     QCOMPARE(eta.update(0.5, 10.0).value(), 10.0);
-    QCOMPARE(eta.update(0.4, 12.0).value(), 8.0);
+    QCOMPARE(eta.update(1.0, 20.0).value(), 0.0);
+    QVERIFY(!eta.update(0.0, 21.0).has_value());
+    QCOMPARE(eta.update(0.2, 31.0).value(), 40.0);  // 10 s for 20 % of the new phase
+    QCOMPARE(eta.update(0.5, 46.0).value(), 25.0);
   }
 
   void durationsReadAsTimesLeft() {
