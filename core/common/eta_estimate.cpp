@@ -1,7 +1,6 @@
 #include "common/eta_estimate.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 namespace soilfabric {
