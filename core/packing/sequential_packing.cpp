@@ -6,6 +6,7 @@
 #include <deque>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <random>
 
@@ -33,6 +34,9 @@ struct Face {
   std::array<std::int32_t, 3> v{};
   std::int32_t apex = kNone;
   double priority = 0.0;  // complete mode: normalised distance of the face from the centre
+  // Two spheres that blocked the face's last trial (kNone if not two): while both block a
+  // finer trial too, its outcome is known without a grid query.
+  std::array<std::int32_t, 2> blocked_by{kNone, kNone};
 };
 
 // Doubles from raw 64-bit draws, identical on every platform (std distributions are not).
@@ -52,14 +56,14 @@ Eigen::Matrix3d randomRotation(std::uint64_t seed) {
 // What stands in the way of a trial position.
 struct Check {
   bool inside = true;
-  int blockers = 0;              // spheres overlapped (counting stops at 2)
-  std::int32_t blocker = kNone;  // the last one
-  int walls_crossed = 0;         // plane walls crossed; the curved side counts 2
-  std::int32_t wall = kNone;     // the crossed plane wall's obstacle id
+  int blockers = 0;                                   // spheres overlapped (counting stops at 2)
+  std::array<std::int32_t, 2> blocker{kNone, kNone};  // the first two found
+  int walls_crossed = 0;      // plane walls crossed; the curved side counts 2
+  std::int32_t wall = kNone;  // the crossed plane wall's obstacle id
   bool ok() const { return inside && blockers == 0; }
   // Exactly one thing in the way: a sphere, or a plane wall.
   std::int32_t singleObstacle() const {
-    if (blockers == 1 && walls_crossed == 0) return blocker;
+    if (blockers == 1 && walls_crossed == 0) return blocker[0];
     if (blockers == 0 && walls_crossed == 1) return wall;
     return kNone;
   }
@@ -206,12 +210,20 @@ class Packer {
     }
     grid_.forEachNear(p, r, [&](std::int32_t id, const Vec3& other, double other_radius) {
       if (overlaps(other, other_radius, p, r)) {
+        c.blocker[static_cast<std::size_t>(c.blockers)] = id;
         ++c.blockers;
-        c.blocker = id;
         if (c.blockers > 1) return false;
       }
       return true;
     });
+    return c;
+  }
+
+  // What check() says of a trial that two spheres block, whatever else does.
+  static Check twoBlockers(const std::array<std::int32_t, 2>& blockers) {
+    Check c;
+    c.blockers = 2;
+    c.blocker = blockers;
     return c;
   }
 
@@ -234,6 +246,14 @@ class Packer {
       return false;
     }
     out = awayFrom(apex, solutions);
+    return true;
+  }
+
+  // candidate() for a face of three spheres whose frame is already known.
+  bool candidateOn(const FaceTrilateration& face, std::int32_t apex, double r, Vec3& out) const {
+    const Trilateration t = face.at(r);
+    if (!t.found()) return false;
+    out = awayFrom(apex, {t.above, t.below});
     return true;
   }
 
@@ -417,32 +437,43 @@ class Packer {
 
   // Discrete fallback: finer intervals on the same face, then the face's constriction.
   // `blocker` is a sphere that blocked the coarser trial (or kNone): the next, slightly
-  // smaller trial usually overlaps it too, which one distance tells without a grid query.
+  // smaller trial usually overlaps it or the last sphere to block, which one distance each
+  // tells without a grid query.
   bool tryFiner(const Face& f, int from, std::int32_t blocker) {
+    const bool spheres_only = !isWall(f.v[0]) && !isWall(f.v[1]) && !isWall(f.v[2]);
+    std::optional<FaceTrilateration> face;  // a face of three spheres: its frame, once
+    if (spheres_only)
+      face.emplace(std::array<Sphere, 3>{sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])});
+    std::array<std::int32_t, 2> recent{blocker, kNone};
+    const auto blockedByRecent = [&](const Vec3& p, double r) {
+      for (std::int32_t b : recent) {
+        if (b != kNone && overlaps(b, p, r)) return true;
+      }
+      return false;
+    };
     for (int k = largestRemaining(from); k != kNone; k = largestRemaining(k + 1)) {
       Vec3 p;
       const double r = radius_[static_cast<std::size_t>(k)];
-      if (!candidate(f.v, f.apex, r, p)) {
+      if (!(face ? candidateOn(*face, f.apex, r, p) : candidate(f.v, f.apex, r, p))) {
         // Finer spheres only fall through the gap more easily: go to the constriction.
         break;
       }
-      if (blocker != kNone && overlaps(blocker, p, r)) continue;
+      if (blockedByRecent(p, r)) continue;
       const Check c = check(p, r);
       if (c.ok()) {
         openFacesAround(place(p, k), f.v);
         ++result_.placed_by_finer_fallback;
         return true;
       }
-      if (c.blockers > 0) blocker = c.blocker;
+      if (c.blockers > 0) recent = {c.blocker[0], recent[0]};
     }
-    if (isWall(f.v[0]) || isWall(f.v[1]) || isWall(f.v[2])) return false;
-    const std::array<Sphere, 3> members = {sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])};
+    if (!face) return false;
     // The constriction grows with the sizes that slip through: none of them can if the
     // smallest on offer does not (most faces), and then no plug fits.
     const int finest = smallestRemaining();
-    if (finest == kNone || !passesThrough(members, radius_[static_cast<std::size_t>(finest)]))
+    if (finest == kNone || !face->passesThrough(radius_[static_cast<std::size_t>(finest)]))
       return false;
-    const Sphere gap = constriction(members);
+    const Sphere gap = face->constriction();
     for (int k = largestRemaining(); k != kNone; k = largestRemaining(k + 1)) {
       const double r = radius_[static_cast<std::size_t>(k)];
       if (r > gap.radius) continue;
@@ -458,8 +489,9 @@ class Packer {
   }
 
   // One trial of `f` with the largest unplaced size; true if a sphere was placed. On
-  // failure `smaller_may_fit` tells whether a finer size might still sit on the face.
-  bool tryFace(const Face& f, bool& smaller_may_fit) {
+  // failure `smaller_may_fit` tells whether a finer size might still sit on the face, and
+  // `f.blocked_by` what blocked this trial.
+  bool tryFace(Face& f, bool& smaller_may_fit) {
     smaller_may_fit = false;
     const int k = offeredInterval();
     if (k == kNone) return false;
@@ -469,8 +501,13 @@ class Packer {
     std::int32_t blocker = kNone;
     if (candidate(f.v, f.apex, r, p)) {
       if (!inLayerWiseSkin(p, r)) return false;
-      const Check c = check(p, r);
-      if (c.blockers > 0) blocker = c.blocker;
+      const bool still_blocked_twice = f.blocked_by[1] != kNone &&
+                                       overlaps(f.blocked_by[0], p, r) &&
+                                       overlaps(f.blocked_by[1], p, r);
+      // Two blockers leave no rule to apply (below): the outcome is that of a full check.
+      const Check c = still_blocked_twice ? twoBlockers(f.blocked_by) : check(p, r);
+      f.blocked_by = c.blockers > 1 ? c.blocker : std::array<std::int32_t, 2>{kNone, kNone};
+      if (c.blockers > 0) blocker = c.blocker[0];
       if (c.ok()) {
         openFacesAround(place(p, k), f.v);
         return true;
@@ -494,7 +531,7 @@ class Packer {
   // The published rules: first in, first out; every face tried once.
   void runFifo() {
     while (!fifo_.empty() && !stop()) {
-      const Face f = faces_[static_cast<std::size_t>(fifo_.front())];  // a copy, as faces_ grows
+      Face f = faces_[static_cast<std::size_t>(fifo_.front())];  // a copy, as faces_ grows
       fifo_.pop_front();
       if (closed_.contains(f.v)) continue;
       bool smaller_may_fit = false;
@@ -524,10 +561,11 @@ class Packer {
       if (heap_.empty()) continue;
       const std::int32_t index = heap_.top().second;
       heap_.pop();
-      const Face f = faces_[static_cast<std::size_t>(index)];  // a copy, as faces_ grows
+      Face f = faces_[static_cast<std::size_t>(index)];  // a copy, as faces_ grows
       if (closed_.contains(f.v)) continue;
       bool smaller_may_fit = false;
       if (!tryFace(f, smaller_may_fit) && smaller_may_fit) {
+        faces_[static_cast<std::size_t>(index)].blocked_by = f.blocked_by;
         waiting[static_cast<std::size_t>(offered)].push_back(index);
       }
       const int now = largestRemaining();

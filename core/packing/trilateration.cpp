@@ -5,63 +5,42 @@
 
 namespace soilfabric {
 
-namespace {
-
-// The local frame of a face: origin at s0, ex towards s1, ey in the plane towards s2.
-struct FaceFrame {
-  Vec3 ex, ey, ez;
-  double d = 0.0;  // |c1 - c0|
-  double i = 0.0;  // ex . (c2 - c0)
-  double j = 0.0;  // ey . (c2 - c0)
-  bool valid = false;
-};
-
-FaceFrame faceFrame(const std::array<Sphere, 3>& s) {
-  FaceFrame f;
+FaceTrilateration::FaceTrilateration(const std::array<Sphere, 3>& s) : s_(s) {
   const Vec3 a = s[1].centre - s[0].centre;
   const Vec3 b = s[2].centre - s[0].centre;
-  f.d = a.norm();
-  const double scale = std::max({f.d, b.norm(), s[0].radius, s[1].radius, s[2].radius});
-  if (!(f.d > 1e-12 * scale)) return f;
-  f.ex = a / f.d;
-  f.i = f.ex.dot(b);
-  const Vec3 in_plane = b - f.i * f.ex;
-  f.j = in_plane.norm();
+  d_ = a.norm();
+  const double scale = std::max({d_, b.norm(), s[0].radius, s[1].radius, s[2].radius});
+  if (!(d_ > 1e-12 * scale)) return;
+  ex_ = a / d_;
+  i_ = ex_.dot(b);
+  const Vec3 in_plane = b - i_ * ex_;
+  j_ = in_plane.norm();
   // Collinear centres give no unique plane: the caller must treat the face as dead.
-  if (!(f.j > 1e-9 * scale)) return f;
-  f.ey = in_plane / f.j;
-  f.ez = f.ex.cross(f.ey);
-  f.valid = true;
-  return f;
+  if (!(j_ > 1e-9 * scale)) return;
+  ey_ = in_plane / j_;
+  ez_ = ex_.cross(ey_);
+  valid_ = true;
 }
 
-// In-plane coordinates (x, y) of the point at distances R0, R1, R2 from the three
-// centres, and z^2 = R0^2 - x^2 - y^2.
-struct InPlane {
-  double x, y, z2;
-};
-
-InPlane solveInPlane(const FaceFrame& f, double R0, double R1, double R2) {
-  const double x = (R0 * R0 - R1 * R1 + f.d * f.d) / (2.0 * f.d);
-  const double y = (R0 * R0 - R2 * R2 + f.i * f.i + f.j * f.j - 2.0 * f.i * x) / (2.0 * f.j);
+FaceTrilateration::InPlane FaceTrilateration::solveInPlane(double r) const {
+  const double R0 = s_[0].radius + r, R1 = s_[1].radius + r, R2 = s_[2].radius + r;
+  const double x = (R0 * R0 - R1 * R1 + d_ * d_) / (2.0 * d_);
+  const double y = (R0 * R0 - R2 * R2 + i_ * i_ + j_ * j_ - 2.0 * i_ * x) / (2.0 * j_);
   return {x, y, R0 * R0 - x * x - y * y};
 }
 
-}  // namespace
-
-Trilateration trilaterate(const std::array<Sphere, 3>& s, double r) {
+Trilateration FaceTrilateration::at(double r) const {
   Trilateration t;
-  const FaceFrame f = faceFrame(s);
-  if (!f.valid) return t;
-  const double R0 = s[0].radius + r, R1 = s[1].radius + r, R2 = s[2].radius + r;
-  const InPlane p = solveInPlane(f, R0, R1, R2);
+  if (!valid_) return t;
+  const double R0 = s_[0].radius + r;
+  const InPlane p = solveInPlane(r);
   // Relative to R0^2 so a sphere that just fits is recognised whatever the units.
   const double tolerance = 1e-14 * R0 * R0;
   if (p.z2 < -tolerance) {
     t.status = TrilaterationStatus::NoSolution;
     return t;
   }
-  const Vec3 foot = s[0].centre + p.x * f.ex + p.y * f.ey;
+  const Vec3 foot = s_[0].centre + p.x * ex_ + p.y * ey_;
   if (p.z2 <= tolerance) {
     t.status = TrilaterationStatus::Tangent;
     t.above = t.below = foot;
@@ -69,41 +48,46 @@ Trilateration trilaterate(const std::array<Sphere, 3>& s, double r) {
   }
   const double z = std::sqrt(p.z2);
   t.status = TrilaterationStatus::TwoSolutions;
-  t.above = foot + z * f.ez;
-  t.below = foot - z * f.ez;
+  t.above = foot + z * ez_;
+  t.below = foot - z * ez_;
   return t;
 }
 
-bool passesThrough(const std::array<Sphere, 3>& s, double r) {
-  const FaceFrame f = faceFrame(s);
-  if (!f.valid) return false;
+bool FaceTrilateration::passesThrough(double r) const {
   // The constriction's own test, so the two always agree.
-  return solveInPlane(f, s[0].radius + r, s[1].radius + r, s[2].radius + r).z2 < 0.0;
+  return valid_ && solveInPlane(r).z2 < 0.0;
 }
 
-Sphere constriction(const std::array<Sphere, 3>& s) {
+Sphere FaceTrilateration::constriction() const {
   Sphere out;
-  const FaceFrame f = faceFrame(s);
-  if (!f.valid) return out;
+  if (!valid_) return out;
   // z^2(r) grows with r: below the constriction radius a sphere slips through the gap
   // (z^2 < 0), above it it sits on the face. Bisect for z^2 = 0; at r = 0 there must be a
   // gap (z^2(0) >= 0 means the three spheres close the face).
-  const auto z2 = [&](double r) {
-    return solveInPlane(f, s[0].radius + r, s[1].radius + r, s[2].radius + r).z2;
-  };
+  const auto z2 = [&](double r) { return solveInPlane(r).z2; };
   if (z2(0.0) >= 0.0) return out;
   double lo = 0.0;
-  double hi = std::max({s[0].radius, s[1].radius, s[2].radius, f.d, f.j});
+  double hi = std::max({s_[0].radius, s_[1].radius, s_[2].radius, d_, j_});
   while (z2(hi) < 0.0) hi *= 2.0;
   for (int iteration = 0; iteration < 200 && hi - lo > 1e-15 * hi; ++iteration) {
     const double mid = 0.5 * (lo + hi);
     (z2(mid) < 0.0 ? lo : hi) = mid;
   }
   const double r = lo;  // the largest radius known to leave z^2 < 0, i.e. to fit
-  const InPlane p = solveInPlane(f, s[0].radius + r, s[1].radius + r, s[2].radius + r);
-  out.centre = s[0].centre + p.x * f.ex + p.y * f.ey;
+  const InPlane p = solveInPlane(r);
+  out.centre = s_[0].centre + p.x * ex_ + p.y * ey_;
   out.radius = r;
   return out;
 }
+
+Trilateration trilaterate(const std::array<Sphere, 3>& s, double r) {
+  return FaceTrilateration(s).at(r);
+}
+
+bool passesThrough(const std::array<Sphere, 3>& s, double r) {
+  return FaceTrilateration(s).passesThrough(r);
+}
+
+Sphere constriction(const std::array<Sphere, 3>& s) { return FaceTrilateration(s).constriction(); }
 
 }  // namespace soilfabric

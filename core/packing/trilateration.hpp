@@ -49,4 +49,31 @@ Sphere constriction(const std::array<Sphere, 3>& s);
 /// that spares the constriction's search when even the smallest size cannot pass.
 bool passesThrough(const std::array<Sphere, 3>& s, double r);
 
+/// The same three questions for one face and many radii: the face's local frame is
+/// computed once. Each answer is bit for bit the free function's.
+class FaceTrilateration {
+ public:
+  explicit FaceTrilateration(const std::array<Sphere, 3>& s);
+
+  Trilateration at(double r) const;
+  Sphere constriction() const;
+  bool passesThrough(double r) const;
+
+ private:
+  // In-plane coordinates (x, y) of the point at distances s[i].radius + r from the three
+  // centres, and z^2 = (s[0].radius + r)^2 - x^2 - y^2.
+  struct InPlane {
+    double x, y, z2;
+  };
+  InPlane solveInPlane(double r) const;
+
+  std::array<Sphere, 3> s_;
+  // The local frame: origin at s0, ex towards s1, ey in the plane towards s2.
+  Vec3 ex_ = Vec3::Zero(), ey_ = Vec3::Zero(), ez_ = Vec3::Zero();
+  double d_ = 0.0;  // |c1 - c0| (m)
+  double i_ = 0.0;  // ex . (c2 - c0) (m)
+  double j_ = 0.0;  // ey . (c2 - c0) (m)
+  bool valid_ = false;
+};
+
 }  // namespace soilfabric

@@ -56,6 +56,28 @@ class TestTrilateration : public QObject {
     QVERIFY(found > 5000);  // the random set really exercises the solver
   }
 
+  void oneFaceAnswersForManyRadiiInAnyOrder() {
+    // The packing keeps one face's frame while it tries finer sizes: each answer must be
+    // the fresh trilateration's, whatever was asked before.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> pos(-1.0, 1.0), rad(0.05, 1.0);
+    for (int trial = 0; trial < 200; ++trial) {
+      std::array<Sphere, 3> s;
+      for (Sphere& x : s) x = {Vec3(pos(rng), pos(rng), pos(rng)), rad(rng)};
+      const FaceTrilateration face(s);
+      for (double r : {0.9, 0.05, 0.5, 0.2, 0.9, 0.01}) {
+        const Trilateration once = face.at(r), fresh = trilaterate(s, r);
+        QCOMPARE(once.status, fresh.status);
+        QVERIFY(once.above == fresh.above && once.below == fresh.below);
+        if (once.found()) {
+          for (const Sphere& x : s) QVERIFY(relativeDistanceError(once.above, x, r) < 1e-12);
+        }
+        QCOMPARE(face.passesThrough(r), passesThrough(s, r));
+      }
+      QCOMPARE(face.constriction().radius, constriction(s).radius);
+    }
+  }
+
   void tooSmallASphereFallsThroughTheGap() {
     // The gap between three touching unit spheres admits r < 2/sqrt(3) - 1.
     const double gap = 2.0 / std::sqrt(3.0) - 1.0;
