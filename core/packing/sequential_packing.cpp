@@ -89,6 +89,7 @@ class Packer {
     total_ = list.total_count;
     for (const IntervalCount& c : list.intervals)
       total_mass_ += static_cast<double>(c.count) * c.particle_mass;
+    findIntervalsLeft();
     buildWalls();
     result_.particles.position.reserve(static_cast<std::size_t>(total_));
     result_.particles.radius.reserve(static_cast<std::size_t>(total_));
@@ -120,8 +121,11 @@ class Packer {
   }
 
   // --- supply of unplaced particles, coarsest interval first ---
+  // Asked several times per face: the coarsest and finest intervals left are kept up to date
+  // by take(), and only a search past them scans.
   int largestRemaining(int from = 0) const {
-    for (int k = from; k < static_cast<int>(remaining_.size()); ++k) {
+    if (from <= coarsest_left_) return coarsest_left_;
+    for (int k = from; k <= finest_left_; ++k) {
       if (remaining_[static_cast<std::size_t>(k)] > 0) return k;
     }
     return kNone;
@@ -147,11 +151,22 @@ class Packer {
     return largestRemaining();
   }
 
-  int smallestRemaining() const {
-    for (int k = static_cast<int>(remaining_.size()) - 1; k >= 0; --k) {
-      if (remaining_[static_cast<std::size_t>(k)] > 0) return k;
+  int smallestRemaining() const { return finest_left_; }
+
+  // `count` particles of `interval` leave the supply (return to it if negative).
+  void take(int interval, std::int64_t count = 1) {
+    std::int64_t& left = remaining_[static_cast<std::size_t>(interval)];
+    const bool was_empty = left == 0;
+    left -= count;
+    if ((left == 0) != was_empty) findIntervalsLeft();
+  }
+  void findIntervalsLeft() {
+    coarsest_left_ = finest_left_ = kNone;
+    for (int k = 0; k < static_cast<int>(remaining_.size()); ++k) {
+      if (remaining_[static_cast<std::size_t>(k)] == 0) continue;
+      if (coarsest_left_ == kNone) coarsest_left_ = k;
+      finest_left_ = k;
     }
-    return kNone;
   }
 
   // --- geometry checks ---
@@ -191,6 +206,19 @@ class Packer {
     }
   }
 
+  // Whether a sphere (p, r) is free: inside the container and overlapping no placed sphere
+  // (check().ok(), without counting what is in the way). A sphere found in the way goes to
+  // `blocker`, else it is kNone.
+  bool fits(const Vec3& p, double r, std::int32_t& blocker) const {
+    blocker = kNone;
+    if (!container_.containsSphere(p, r, options_.overlap_tolerance * r)) return false;
+    return grid_.forEachNear(p, r, [&](std::int32_t id, const Vec3& other, double other_radius) {
+      if (!overlaps(other, other_radius, p, r)) return true;
+      blocker = id;
+      return false;
+    });
+  }
+
   Check check(const Vec3& p, double r) const {
     Check c;
     const double slack = options_.overlap_tolerance * r;
@@ -225,6 +253,14 @@ class Packer {
     c.blockers = 2;
     c.blocker = blockers;
     return c;
+  }
+
+  // Whether a sphere (p, r) overlaps one of `spheres` (ids, kNone for none).
+  bool blockedBy(const std::array<std::int32_t, 2>& spheres, const Vec3& p, double r) const {
+    for (std::int32_t id : spheres) {
+      if (id != kNone && overlaps(id, p, r)) return true;
+    }
+    return false;
   }
 
   // Whether a sphere (p, r) overlaps placed sphere `id` beyond the tolerance.
@@ -284,7 +320,7 @@ class Packer {
     result_.particles.add(p, radius_[static_cast<std::size_t>(interval)], density_, interval);
     grid_.insert(id, p, radius_[static_cast<std::size_t>(interval)]);
     front_u_ = std::max(front_u_, normalisedDistance(metric_, p));
-    --remaining_[static_cast<std::size_t>(interval)];
+    take(interval);
     placed_mass_ += list_.intervals[static_cast<std::size_t>(interval)].particle_mass;
     ++placed_;
     if (placed_ % kProgressEvery == 0) {
@@ -351,12 +387,11 @@ class Packer {
     for (; count < 4; ++count) {
       k[static_cast<std::size_t>(count)] = largestRemaining();
       if (k[static_cast<std::size_t>(count)] == kNone) break;
-      --remaining_[static_cast<std::size_t>(k[static_cast<std::size_t>(count)])];
+      take(k[static_cast<std::size_t>(count)]);
       r[static_cast<std::size_t>(count)] =
           radius_[static_cast<std::size_t>(k[static_cast<std::size_t>(count)])];
     }
-    for (int i = 0; i < count; ++i)
-      ++remaining_[static_cast<std::size_t>(k[static_cast<std::size_t>(i)])];
+    for (int i = 0; i < count; ++i) take(k[static_cast<std::size_t>(i)], -1);
     if (count == 0) return;
     // Build the seed in a local frame: a touching chain, triangle, tetrahedron.
     std::array<Vec3, 4> p{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
@@ -420,14 +455,25 @@ class Packer {
     }
     // Nearest first (ties in the order found): the first free one is the choice, and the
     // farther ones need no grid query.
-    std::stable_sort(options.begin(), options.begin() + static_cast<std::ptrdiff_t>(count),
-                     [](const Option& a, const Option& b) { return a.distance < b.distance; });
+    // (An insertion sort: stable, and for six no buffer to allocate as std::stable_sort's.)
+    for (std::size_t i = 1; i < count; ++i) {
+      for (std::size_t j = i; j > 0 && options[j].distance < options[j - 1].distance; --j)
+        std::swap(options[j], options[j - 1]);
+    }
     const Option* chosen = nullptr;
+    // The face's third member is the likeliest to be in the way, then what blocked the
+    // options before (they lie close together): one distance each first.
+    std::array<std::int32_t, 2> recent{kNone, kNone};
     for (std::size_t i = 0; i < count && chosen == nullptr; ++i) {
       const Option& o = options[i];
-      // The face's third member is the likeliest to be in the way: one distance first.
       if (!isWall(o.third) && overlaps(o.third, o.centre, r)) continue;
-      if (check(o.centre, r).ok()) chosen = &o;
+      if (blockedBy(recent, o.centre, r)) continue;
+      std::int32_t found = kNone;
+      if (fits(o.centre, r, found)) {
+        chosen = &o;
+      } else if (found != kNone) {
+        recent = {found, recent[0]};
+      }
     }
     if (chosen == nullptr) return false;
     openFacesAround(place(chosen->centre, k), chosen->base);
@@ -445,12 +491,6 @@ class Packer {
     if (spheres_only)
       face.emplace(std::array<Sphere, 3>{sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])});
     std::array<std::int32_t, 2> recent{blocker, kNone};
-    const auto blockedByRecent = [&](const Vec3& p, double r) {
-      for (std::int32_t b : recent) {
-        if (b != kNone && overlaps(b, p, r)) return true;
-      }
-      return false;
-    };
     for (int k = largestRemaining(from); k != kNone; k = largestRemaining(k + 1)) {
       Vec3 p;
       const double r = radius_[static_cast<std::size_t>(k)];
@@ -458,14 +498,14 @@ class Packer {
         // Finer spheres only fall through the gap more easily: go to the constriction.
         break;
       }
-      if (blockedByRecent(p, r)) continue;
-      const Check c = check(p, r);
-      if (c.ok()) {
+      if (blockedBy(recent, p, r)) continue;
+      std::int32_t found = kNone;
+      if (fits(p, r, found)) {
         openFacesAround(place(p, k), f.v);
         ++result_.placed_by_finer_fallback;
         return true;
       }
-      if (c.blockers > 0) recent = {c.blocker[0], recent[0]};
+      if (found != kNone) recent = {found, recent[0]};
     }
     if (!face) return false;
     // The constriction grows with the sizes that slip through: none of them can if the
@@ -477,7 +517,8 @@ class Packer {
     for (int k = largestRemaining(); k != kNone; k = largestRemaining(k + 1)) {
       const double r = radius_[static_cast<std::size_t>(k)];
       if (r > gap.radius) continue;
-      if (check(gap.centre, r).ok()) {
+      std::int32_t found = kNone;
+      if (fits(gap.centre, r, found)) {
         place(gap.centre, k);  // a plug in the gap: it touches the face from inside, no new faces
         closed_.insert(f.v);
         ++result_.placed_in_constriction;
@@ -612,7 +653,8 @@ class Packer {
   double density_;
   PackingOptions options_;
   SphereGrid grid_;
-  std::vector<std::int64_t> remaining_;
+  std::vector<std::int64_t> remaining_;              // particles left per interval
+  int coarsest_left_ = kNone, finest_left_ = kNone;  // intervals with particles left
   std::vector<double> radius_;
   std::int64_t total_ = 0;
   std::int64_t placed_ = 0;

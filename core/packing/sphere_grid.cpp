@@ -13,13 +13,14 @@ SphereGrid::SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double
   do {
     Level level;
     level.max_radius = level_radius;
-    level.cell = 2.0 * level_radius;
-    const double cells = (size / level.cell).array().ceil().prod();
+    double cell = 2.0 * level_radius;  // m
+    const double cells = (size / cell).array().ceil().prod();
     // Beyond the cap the level's cells grow: queries get slower, never wrong.
-    if (cells > max_cells_per_level) level.cell *= std::cbrt(cells / max_cells_per_level);
-    level.nx = std::max(1, static_cast<int>(std::ceil(size.x() / level.cell)));
-    level.ny = std::max(1, static_cast<int>(std::ceil(size.y() / level.cell)));
-    level.nz = std::max(1, static_cast<int>(std::ceil(size.z() / level.cell)));
+    if (cells > max_cells_per_level) cell *= std::cbrt(cells / max_cells_per_level);
+    level.nx = std::max(1, static_cast<int>(std::ceil(size.x() / cell)));
+    level.ny = std::max(1, static_cast<int>(std::ceil(size.y() / cell)));
+    level.nz = std::max(1, static_cast<int>(std::ceil(size.z() / cell)));
+    level.per_cell = 1.0 / cell;
     level.head.assign(static_cast<std::size_t>(level.nx) * level.ny * level.nz, -1);
     levels_.push_back(std::move(level));
     level_radius *= 0.5;
@@ -46,10 +47,10 @@ void SphereGrid::insert(std::int32_t id, const Vec3& centre, double radius) {
   if (radius > level.max_radius) level.max_radius = radius;  // only above the top radius
   const Vec3 p = centre - lo_;
   const std::size_t cell =
-      (static_cast<std::size_t>(clampIndex(p.z(), level.cell, level.nz)) * level.ny +
-       clampIndex(p.y(), level.cell, level.ny)) *
+      (static_cast<std::size_t>(clampIndex(p.z(), level.per_cell, level.nz)) * level.ny +
+       clampIndex(p.y(), level.per_cell, level.ny)) *
           level.nx +
-      clampIndex(p.x(), level.cell, level.nx);
+      clampIndex(p.x(), level.per_cell, level.nx);
   next_[static_cast<std::size_t>(id)] = level.head[cell];
   level.head[cell] = id;
   ++level.count;

@@ -36,16 +36,17 @@ class SphereGrid {
  private:
   struct Level {
     double max_radius = 0.0;  // largest radius this level holds (m)
-    double cell = 0.0;        // cell edge (m)
+    double per_cell = 0.0;    // 1 / cell edge (1/m): a product, where a division costs 10x more
     int nx = 1, ny = 1, nz = 1;
     std::vector<std::int32_t> head;  // first sphere of each cell, -1 if none
     std::int64_t count = 0;
   };
   int levelOf(double radius) const;
-  // Cell index of coordinate x (from the grid origin), clamped to the grid.
-  static int clampIndex(double x, double cell, int n) {
-    const double i = x / cell;  // clamp in double: far points must not overflow the int
-    if (!(i >= 1.0)) return 0;  // also catches NaN
+  // Cell index of coordinate x (from the grid origin), clamped to the grid. Insertions
+  // and queries index alike, so a query's cells cover every sphere it must see.
+  static int clampIndex(double x, double per_cell, int n) {
+    const double i = x * per_cell;  // clamp in double: far points must not overflow the int
+    if (!(i >= 1.0)) return 0;      // also catches NaN
     return i >= n - 1 ? n - 1 : static_cast<int>(i);
   }
 
@@ -68,12 +69,12 @@ bool SphereGrid::forEachNear(const Vec3& centre, double radius, Visit&& visit) c
     const double reach = radius + level.max_radius;
     const Vec3 a = centre.array() - reach - lo_.array();
     const Vec3 b = centre.array() + reach - lo_.array();
-    const int x0 = clampIndex(a.x(), level.cell, level.nx),
-              x1 = clampIndex(b.x(), level.cell, level.nx);
-    const int y0 = clampIndex(a.y(), level.cell, level.ny),
-              y1 = clampIndex(b.y(), level.cell, level.ny);
-    const int z0 = clampIndex(a.z(), level.cell, level.nz),
-              z1 = clampIndex(b.z(), level.cell, level.nz);
+    const int x0 = clampIndex(a.x(), level.per_cell, level.nx),
+              x1 = clampIndex(b.x(), level.per_cell, level.nx);
+    const int y0 = clampIndex(a.y(), level.per_cell, level.ny),
+              y1 = clampIndex(b.y(), level.per_cell, level.ny);
+    const int z0 = clampIndex(a.z(), level.per_cell, level.nz),
+              z1 = clampIndex(b.z(), level.per_cell, level.nz);
     for (int z = z0; z <= z1; ++z) {
       for (int y = y0; y <= y1; ++y) {
         const std::size_t row = (static_cast<std::size_t>(z) * level.ny + y) * level.nx;
