@@ -1,0 +1,104 @@
+// The multi-level sphere grid: a query sees every sphere it must, once, whatever the size
+// ratio, the cell cap or where the spheres lie.
+#include <QtTest>
+
+#include <random>
+#include <set>
+#include <vector>
+
+#include "packing/sphere_grid.hpp"
+
+using namespace soilfabric;
+
+namespace {
+struct Ball {
+  Vec3 centre;
+  double radius;
+};
+
+// Spheres of radii 0.01-0.2 m (1:20) with centres in [-1.2, 1.2]^3: some outside the grid.
+std::vector<Ball> scattered(int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> pos(-1.2, 1.2), size(0.0, 1.0);
+  std::vector<Ball> balls;
+  for (int i = 0; i < count; ++i)
+    balls.push_back({Vec3(pos(rng), pos(rng), pos(rng)), 0.01 * std::pow(20.0, size(rng))});
+  return balls;
+}
+
+// Every query's visits against the spheres that really overlap it.
+void checkQueries(const SphereGrid& grid, const std::vector<Ball>& balls, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> pos(-1.3, 1.3), size(0.0, 0.3);
+  for (int q = 0; q < 300; ++q) {
+    const Vec3 p(pos(rng), pos(rng), pos(rng));
+    const double r = size(rng);
+    std::multiset<std::int32_t> seen;
+    int wrong_data = 0;
+    grid.forEachNear(p, r, [&](std::int32_t id, const Vec3& c, double rc) {
+      const Ball& b = balls[static_cast<std::size_t>(id)];
+      if (!(c == b.centre) || rc != b.radius) ++wrong_data;
+      seen.insert(id);
+      return true;
+    });
+    QCOMPARE(wrong_data, 0);  // a visit reports its own sphere's centre and radius
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+      const auto id = static_cast<std::int32_t>(i);
+      const bool overlapping = (balls[i].centre - p).norm() < balls[i].radius + r;
+      if (overlapping && seen.count(id) != 1)
+        QFAIL(qPrintable(QString("query %1 sees overlapping sphere %2 %3 times")
+                             .arg(q)
+                             .arg(id)
+                             .arg(seen.count(id))));
+      if (seen.count(id) > 1) QFAIL("a sphere is visited twice");
+    }
+  }
+}
+}  // namespace
+
+class TestSphereGrid : public QObject {
+  Q_OBJECT
+ private slots:
+  void everyOverlappingSphereIsVisitedOnce() {
+    const std::vector<Ball> balls = scattered(3000, 1);
+    SphereGrid grid(Vec3::Constant(-1.0), Vec3::Constant(1.0), 0.01, 0.2);
+    QVERIFY(grid.levelCount() >= 5);  // 1:20 spans five factor-2 levels
+    for (std::size_t i = 0; i < balls.size(); ++i)
+      grid.insert(static_cast<std::int32_t>(i), balls[i].centre, balls[i].radius);
+    checkQueries(grid, balls, 2);
+  }
+
+  void aCappedGridStillSeesEverySphere() {
+    // Few cells per level: the cells grow, the queries get slower, never wrong.
+    const std::vector<Ball> balls = scattered(2000, 3);
+    SphereGrid grid(Vec3::Constant(-1.0), Vec3::Constant(1.0), 0.01, 0.2, 64.0);
+    for (std::size_t i = 0; i < balls.size(); ++i)
+      grid.insert(static_cast<std::int32_t>(i), balls[i].centre, balls[i].radius);
+    checkQueries(grid, balls, 4);
+  }
+
+  void idsMayArriveInAnyOrder() {
+    const std::vector<Ball> balls = scattered(1000, 5);
+    SphereGrid grid(Vec3::Constant(-1.0), Vec3::Constant(1.0), 0.01, 0.2);
+    for (std::size_t i = balls.size(); i-- > 0;)
+      grid.insert(static_cast<std::int32_t>(i), balls[i].centre, balls[i].radius);
+    checkQueries(grid, balls, 6);
+  }
+
+  void aQueryStopsWhenItsVisitSaysSo() {
+    const std::vector<Ball> balls = scattered(500, 7);
+    SphereGrid grid(Vec3::Constant(-1.0), Vec3::Constant(1.0), 0.01, 0.2);
+    for (std::size_t i = 0; i < balls.size(); ++i)
+      grid.insert(static_cast<std::int32_t>(i), balls[i].centre, balls[i].radius);
+    int visits = 0;
+    const bool finished = grid.forEachNear(
+        Vec3::Zero(), 2.0, [&](std::int32_t, const Vec3&, double) { return ++visits < 3; });
+    QVERIFY(!finished);
+    QCOMPARE(visits, 3);
+    QVERIFY(grid.forEachNear(Vec3::Zero(), 2.0,
+                             [](std::int32_t, const Vec3&, double) { return true; }));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestSphereGrid)
+#include "test_sphere_grid.moc"
