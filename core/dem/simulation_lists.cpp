@@ -64,8 +64,8 @@ void Simulation::buildNeighbourList() {
     SphereGrid grid(lo, hi, *r_min, *r_max, 4.0 * static_cast<double>(n) + 1024.0);
     for (std::size_t i = 0; i < n; ++i)
       grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
-    // Chunks of particles searched in parallel, each chunk's pairs sorted: the chunks
-    // hold increasing i, so their concatenation is the sorted list.
+    // Chunks of particles searched in parallel, each particle's partners sorted: the
+    // chunks hold increasing i, so their concatenation is the sorted list.
     const std::size_t chunks = chunkCount(n);
     std::vector<std::vector<Pair>> found(chunks);
 #pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
@@ -73,17 +73,20 @@ void Simulation::buildNeighbourList() {
       std::vector<Pair>& out = found[c];
       for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
         const Vec3& pi = p_.position[i];
-        grid.forEachNear(pi, p_.radius[i] + skin_, [&](std::int32_t j, const Vec3& pj, double rj) {
-          if (static_cast<std::size_t>(j) <= i) return true;
+        const auto id = static_cast<std::int32_t>(i);
+        const std::size_t first = out.size();
+        const auto partner = [&](std::int32_t j, const Vec3& pj, double rj) {
           const double reach = p_.radius[i] + rj + skin_;
-          if ((pj - pi).squaredNorm() < reach * reach) {
-            out.push_back({static_cast<std::int32_t>(i), j});
-          }
+          if ((pj - pi).squaredNorm() < reach * reach) out.push_back({id, j});
           return true;
-        });
+        };
+        grid.forEachNearAbove(pi, p_.radius[i] + skin_, id, partner);
+        // A handful of partners each: an insertion sort by j.
+        for (std::size_t a = first + 1; a < out.size(); ++a) {
+          for (std::size_t b = a; b > first && out[b].j < out[b - 1].j; --b)
+            std::swap(out[b], out[b - 1]);
+        }
       }
-      std::sort(out.begin(), out.end(),
-                [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
     }
     std::size_t total = 0;
     for (const std::vector<Pair>& f : found) total += f.size();

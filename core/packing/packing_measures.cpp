@@ -32,8 +32,7 @@ void measurePairs(const ParticleSet& ps, const SphereGrid& grid, PackingMeasures
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const Vec3& p = ps.position[i];
     const double ri = ps.radius[i];
-    grid.forEachNear(p, ri, [&](std::int32_t j, const Vec3& pj, double rj) {
-      if (static_cast<std::size_t>(j) <= i) return true;
+    const auto pair = [&](std::int32_t, const Vec3& pj, double rj) {
       const double gap = (pj - p).norm() - ri - rj;
       if (-gap > m.worst_overlap) {
         m.worst_overlap = -gap;
@@ -44,7 +43,8 @@ void measurePairs(const ParticleSet& ps, const SphereGrid& grid, PackingMeasures
         log_ratio_sum += std::abs(std::log(ri / rj));
       }
       return true;
-    });
+    };
+    grid.forEachNearAbove(p, ri, static_cast<std::int32_t>(i), pair);
   }
   if (m.touching_pairs > 0)
     m.mean_abs_log_size_ratio = log_ratio_sum / static_cast<double>(m.touching_pairs);

@@ -43,6 +43,8 @@ void SphereGrid::insert(std::int32_t id, const Vec3& centre, double radius) {
     stored_.resize(size);
   }
   stored_[index] = {centre, radius};
+  if (id <= last_id_) ascending_ = false;
+  last_id_ = id;
   Level& level = levels_[static_cast<std::size_t>(levelOf(radius))];
   if (radius > level.max_radius) level.max_radius = radius;  // only above the top radius
   const Vec3 p = centre - lo_;

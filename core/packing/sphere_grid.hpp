@@ -29,7 +29,16 @@ class SphereGrid {
   /// order fixed by the insertions. Stops early when `visit` returns false; returns false
   /// then.
   template <typename Visit>
-  bool forEachNear(const Vec3& centre, double radius, Visit&& visit) const;
+  bool forEachNear(const Vec3& centre, double radius, Visit&& visit) const {
+    return forEachNearAbove(centre, radius, -1, visit);
+  }
+
+  /// The same for the stored spheres with an id above `above` only, as a search for pairs
+  /// (i, j > i) wants. When the ids were inserted in increasing order, each cell's chain
+  /// runs from the highest id down, and the search leaves a chain at the first id not
+  /// above: the other half of the pairs costs nothing.
+  template <typename Visit>
+  bool forEachNearAbove(const Vec3& centre, double radius, std::int32_t above, Visit&& visit) const;
 
   std::size_t levelCount() const { return levels_.size(); }
 
@@ -60,10 +69,13 @@ class SphereGrid {
   };
   std::vector<Stored> stored_;      // by id
   std::vector<std::int32_t> next_;  // next sphere in the same cell
+  std::int32_t last_id_ = -1;       // the last id inserted
+  bool ascending_ = true;           // every id inserted above the ones before
 };
 
 template <typename Visit>
-bool SphereGrid::forEachNear(const Vec3& centre, double radius, Visit&& visit) const {
+bool SphereGrid::forEachNearAbove(const Vec3& centre, double radius, std::int32_t above,
+                                  Visit&& visit) const {
   for (const Level& level : levels_) {
     if (level.count == 0) continue;
     const double reach = radius + level.max_radius;
@@ -80,6 +92,10 @@ bool SphereGrid::forEachNear(const Vec3& centre, double radius, Visit&& visit) c
         const std::size_t row = (static_cast<std::size_t>(z) * level.ny + y) * level.nx;
         for (int x = x0; x <= x1; ++x) {
           for (std::int32_t id = level.head[row + x]; id >= 0; id = next_[id]) {
+            if (id <= above) {
+              if (ascending_) break;  // the rest of the chain is lower still
+              continue;
+            }
             const Stored& s = stored_[static_cast<std::size_t>(id)];
             if (!visit(id, s.centre, s.radius)) return false;
           }

@@ -52,6 +52,18 @@ void checkQueries(const SphereGrid& grid, const std::vector<Ball>& balls, std::u
                              .arg(seen.count(id))));
       if (seen.count(id) > 1) QFAIL("a sphere is visited twice");
     }
+    // The pair search's variant: the same visits, less those with ids not above `above`.
+    const auto above = static_cast<std::int32_t>(rng() % balls.size());
+    std::multiset<std::int32_t> seen_above;
+    grid.forEachNearAbove(p, r, above, [&](std::int32_t id, const Vec3&, double) {
+      seen_above.insert(id);
+      return true;
+    });
+    std::multiset<std::int32_t> expected;
+    for (std::int32_t id : seen) {
+      if (id > above) expected.insert(id);
+    }
+    QVERIFY(seen_above == expected);
   }
 }
 }  // namespace
