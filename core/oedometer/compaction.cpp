@@ -346,6 +346,15 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     next_output = (sim.stepCount() / every + 1) * every;
     next_check = sim.stepCount() + kCheckEvery;
   };
+  // At a check, when the caller wants one (also after a new minimisation: a run that
+  // minimises at every check must be resumable too).
+  const auto checkpointIfDue = [&] {
+    if (ended || !control.checkpoint || !control.checkpoint_due || !control.checkpoint_due())
+      return;
+    control.checkpoint({sim.checkpoint(), stage, holding, settled_checks, next_output, next_check,
+                        minimised_at, result.quasi_static_steps, result.quasi_static_minimisations,
+                        result.series, frames.frames, frames.outputs_per_frame});
+  };
   if (from == nullptr) {
     sampleNow();
     beginStage();
@@ -393,6 +402,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     if (o.loading == Loading::QuasiStatic && (collapsing || unconfirmed)) {
       beginStage();
       if (ended) break;
+      checkpointIfDue();
       continue;
     }
     const double done = estimate.update(limitUsed(sim), stage, stress_held, kinetic, ratio);
@@ -415,12 +425,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
         ended = true;
       }
     }
-    if (!ended && control.checkpoint && control.checkpoint_due && control.checkpoint_due()) {
-      control.checkpoint({sim.checkpoint(), stage, holding, settled_checks, next_output, next_check,
-                          minimised_at, result.quasi_static_steps,
-                          result.quasi_static_minimisations, result.series, frames.frames,
-                          frames.outputs_per_frame});
-    }
+    checkpointIfDue();
     const auto now = std::chrono::steady_clock::now();
     if ((control.progress || control.live) &&
         (ended || now - last_progress >= control.progress_every)) {

@@ -109,6 +109,26 @@ class TestRestart : public QObject {
     QCOMPARE(resumed.quasi_static_minimisations, whole.quasi_static_minimisations);
   }
 
+  void runMinimisingAtEveryCheckIsCheckpointedAndResumes() {
+    // A loose specimen whose energy rises past the collapse limit after every minimisation
+    // begins a new one at every check: it must still be checkpointed (a 40-minute run of
+    // the study was not), and resume to the same bytes.
+    Scene scene = restartScene();
+    scene.oedometer->loading = Loading::QuasiStatic;
+    scene.stop.kinetic_energy = 1e-40;
+    scene.time.steps = 30 * 200;
+    std::optional<CompactionCheckpoint> taken;
+    const CompactionResult whole = compact(specimen(), scene, checkpointAt(3, taken));
+    QVERIFY2(whole.end == CompactionEnd::TimeLimit, whole.end_reason.c_str());
+    QVERIFY(whole.quasi_static_minimisations >= 3);
+    QVERIFY(taken.has_value());
+    QVERIFY(taken->quasi_static_minimisations >= 2);
+    QVERIFY(taken->simulation.steps < whole.steps);
+    const CompactionResult resumed = resumeCompaction(specimen(), scene, *taken);
+    QVERIFY(sameResult(whole, resumed));
+    QCOMPARE(resumed.quasi_static_minimisations, whole.quasi_static_minimisations);
+  }
+
   void checkpointFileKeepsEveryBit() {
     QTemporaryDir tmp;
     const Scene scene = restartScene();
