@@ -81,11 +81,8 @@ void Simulation::buildNeighbourList() {
           return true;
         };
         grid.forEachNearAbove(pi, p_.radius[i] + skin_, id, partner);
-        // A handful of partners each: an insertion sort by j.
-        for (std::size_t a = first + 1; a < out.size(); ++a) {
-          for (std::size_t b = a; b > first && out[b].j < out[b - 1].j; --b)
-            std::swap(out[b], out[b - 1]);
-        }
+        std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                  [](const Pair& x, const Pair& y) { return x.j < y.j; });
       }
     }
     std::size_t total = 0;
