@@ -316,6 +316,65 @@ class TestDemContact : public QObject {
     QVERIFY(slid.velocity[0].z() > e * vn && slid.velocity[0].z() < 1.2 * e * vn);
   }
 
+  void obliqueImpactWithTangentialPeriodOfTheNormalOne() {
+    // The linear law's analytic oblique impact (no damping, no rolling resistance): with
+    // kt/kn = 2/7 the tangential spring, loaded through the effective mass m I/(I + m R^2)
+    // = 2m/7 of a solid sphere at its contact point (m/7 for two equal spheres, against
+    // m/2 normally), oscillates with the normal contact's own period. So the ratio Ft/Fn is
+    // (2/7) v_t/v_n throughout the impact. Above that friction the contact sticks, and it
+    // leaves with the contact point's tangential velocity exactly reversed: the sphere
+    // keeps 3/7 of its tangential velocity and spins at 10/7 v_t / R. Below it, the contact
+    // slides from the start: dv_t = -mu dv_n = -2 mu v_n. Tolerances: 1e-8 of v_t on the
+    // wall, whose normal stays put (measured 1e-10 at steps of 1/2000 of the contact time);
+    // 1e-3 for the pair, whose line of centres turns by about 3e-4 rad during the contact
+    // (measured 3e-4).
+    const double r = 1e-3, kn = 1e7, kt = kn * 2.0 / 7.0, vn = 0.1, vt = 0.1;
+    const double threshold = 2.0 / 7.0 * vt / vn;
+    const auto law = [&](double mu) {
+      SimulationSettings s;
+      s.particle = {kn, kt, 0.0, 0.0, mu, std::nullopt, false, 0.0, 1.0};
+      s.wall = s.particle;
+      s.dt = std::numbers::pi * std::sqrt(mass(r) / kn) / 2000.0;
+      return s;
+    };
+    const auto onWall = [&](double mu) {
+      ParticleSet ps = spheres({{Vec3(0, 0, r + 1e-7), r}});
+      ps.velocity[0] = Vec3(vt, 0, -vn);
+      Simulation sim(ps, {Wall{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), {}}}, law(mu));
+      collide(sim, 1000000);
+      return sim.state();
+    };
+    const double tol = 1e-8 * vt;
+    const ParticleSet stuck = onWall(1.05 * threshold);
+    QVERIFY2(std::abs(stuck.velocity[0].x() - 3.0 / 7.0 * vt) < tol,
+             qPrintable(QString::number(stuck.velocity[0].x() / vt, 'g', 10)));
+    QVERIFY2(std::abs(stuck.angular_velocity[0].y() * r - 10.0 / 7.0 * vt) < tol,
+             qPrintable(QString::number(stuck.angular_velocity[0].y() * r / vt, 'g', 10)));
+    QVERIFY(std::abs(stuck.velocity[0].z() - vn) < 1e-3 * vn);  // elastic normal rebound
+    const double mu_slide = 0.95 * threshold;
+    const ParticleSet slid = onWall(mu_slide);
+    QVERIFY2(std::abs(slid.velocity[0].x() - (vt - 2.0 * mu_slide * vn)) < tol,
+             qPrintable(QString::number(slid.velocity[0].x() / vt, 'g', 10)));
+    QVERIFY(std::abs(slid.angular_velocity[0].y() * r - 2.5 * 2.0 * mu_slide * vn) < tol);
+
+    // Two equal spheres meeting head on along x, sliding past each other along y.
+    ParticleSet pair = spheres({{Vec3(-r - 1e-7, 0, 0), r}, {Vec3(r + 1e-7, 0, 0), r}});
+    pair.velocity[0] = Vec3(vn, vt, 0);
+    pair.velocity[1] = Vec3(-vn, -vt, 0);
+    Simulation sim(pair, {}, law(1.05 * threshold));
+    collide(sim, 1000000);
+    const ParticleSet after = sim.state();
+    const double pair_tol = 1e-3 * vt;
+    for (int i = 0; i < 2; ++i) {
+      const double sign = i == 0 ? 1.0 : -1.0;
+      QVERIFY2(std::abs(after.velocity[i].y() - sign * 3.0 / 7.0 * vt) < pair_tol,
+               qPrintable(QString::number(after.velocity[i].y() / vt, 'g', 10)));
+      QVERIFY2(std::abs(after.angular_velocity[i].z() * r + 10.0 / 7.0 * vt) < pair_tol,
+               qPrintable(QString::number(after.angular_velocity[i].z() * r / vt, 'g', 10)));
+      QVERIFY(std::abs(after.velocity[i].x() + sign * vn) < 1e-3 * vn);
+    }
+  }
+
   void identicalForOneTwoAndFourThreads() {
     // 6144 spheres (above the parallel threshold, and more than one chunk of the chunked
     // sums and list build) on a lattice, colliding at random in a box of six walls: one
