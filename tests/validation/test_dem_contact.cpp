@@ -375,6 +375,58 @@ class TestDemContact : public QObject {
     }
   }
 
+  void sphereRollingOffAFixedSphereLeavesAtTheAnalyticAngle() {
+    // A sphere released near the top of a fixed, larger one under gravity. Rolling without
+    // slipping, energy gives v^2 = 10/7 g (R + r)(cos a0 - cos a), and the sphere leaves
+    // where gravity's normal part no longer supplies the centripetal force: cos a = 10/17
+    // cos a0 (54.0 degrees here). Frictionless, it slides off at cos a = 2/3 cos a0 (48.2
+    // degrees). The contact normal turns by 54 degrees while the tangential spring carries
+    // the friction, so the spring must turn with the tangent plane. With mu = 50 slipping
+    // starts only 2 / (17 mu) rad before the sphere leaves. Tolerance 0.02 degrees
+    // (measured: 0.002 rolling, 0.0002 sliding; without the spring's turn, 57.7 degrees).
+    // Damping is off: the energy it takes would delay the leaving (0.1 degrees at 1e4 1/s).
+    const double big = 5e-3, r = 1e-3, kn = 1e4, g = 9.81, a0 = 0.05;
+    const auto leave = [&](double mu) {
+      const double m = mass(r);
+      const double reach = big + r - m * g * std::cos(a0) / kn;  // at rest on its spring
+      ParticleSet ps =
+          spheres({{Vec3::Zero(), big}, {reach * Vec3(std::sin(a0), 0.0, std::cos(a0)), r}});
+      ps.fixed[0] = 1;
+      SimulationSettings s;
+      s.particle = {kn, kn, 0.0, 0.0, mu, std::nullopt, false, 0.0, 1.0};  // undamped
+      s.wall = s.particle;
+      s.gravity = Vec3(0, 0, -g);
+      s.dt = 0.05 * std::sqrt(m / kn);
+      Simulation sim(ps, {}, s);
+      std::int64_t steps = 0;
+      do {
+        sim.step(1);
+      } while (++steps < 2000000 && !sim.contacts().empty());
+      const ParticleSet after = sim.state();
+      const Vec3 d = after.position[1] - after.position[0];
+      struct Leaving {
+        bool left;
+        double angle;       // of the line of centres from the vertical (degrees)
+        double spin_ratio;  // spin r / speed: 1 when rolling
+      };
+      return Leaving{sim.contacts().empty(), std::acos(d.z() / d.norm()) * 180.0 / std::numbers::pi,
+                     after.angular_velocity[1].norm() * r / after.velocity[1].norm()};
+    };
+    const auto rolled = leave(50.0);
+    const double expected_rolling = std::acos(10.0 / 17.0 * std::cos(a0)) * 180 / std::numbers::pi;
+    QVERIFY(rolled.left);
+    QVERIFY2(std::abs(rolled.angle - expected_rolling) < 0.02,
+             qPrintable(QString("%1 vs %2 degrees").arg(rolled.angle).arg(expected_rolling)));
+    QVERIFY2(std::abs(rolled.spin_ratio - 1.0) < 0.01,
+             qPrintable(QString::number(rolled.spin_ratio)));
+    const auto slid = leave(0.0);
+    const double expected_sliding = std::acos(2.0 / 3.0 * std::cos(a0)) * 180 / std::numbers::pi;
+    QVERIFY(slid.left);
+    QVERIFY2(std::abs(slid.angle - expected_sliding) < 0.02,
+             qPrintable(QString("%1 vs %2 degrees").arg(slid.angle).arg(expected_sliding)));
+    QVERIFY(slid.spin_ratio < 1e-9);  // no friction, no spin
+  }
+
   void identicalForOneTwoAndFourThreads() {
     // 6144 spheres (above the parallel threshold, and more than one chunk of the chunked
     // sums and list build) on a lattice, colliding at random in a box of six walls: one
