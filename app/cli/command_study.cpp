@@ -182,6 +182,26 @@ study::StudyRun runCase(const study::StudyCase& c, const std::filesystem::path& 
   return run;
 }
 
+// "--seeds N" (seeds 1..N) or "--seeds A-B" (seeds A..B, to share a study's seeds among
+// machines: their run directories merge into one study).
+std::pair<int, int> parseSeeds(const std::string& text) {
+  const auto fail = [&]() {
+    return InputError::field("--seeds", text,
+                             "must be N (seeds 1..N) or A-B (seeds A..B), integers 1..100, A <= B");
+  };
+  const auto integer = [&](const std::string& part) {
+    if (part.empty() || part.size() > 3 ||
+        part.find_first_not_of("0123456789") != std::string::npos)
+      throw fail();
+    return std::stoi(part);
+  };
+  const std::size_t dash = text.find('-');
+  const int first = dash == std::string::npos ? 1 : integer(text.substr(0, dash));
+  const int last = integer(dash == std::string::npos ? text : text.substr(dash + 1));
+  if (!(1 <= first && first <= last && last <= 100)) throw fail();
+  return {first, last};
+}
+
 // The tables (and with `figures` the figures) of the runs so far; returns the summary.
 // Written after every run too, so a study interrupted in a long run has its tables.
 std::vector<study::CaseSummary> writeTables(const std::vector<study::StudyRun>& runs,
@@ -195,9 +215,13 @@ std::vector<study::CaseSummary> writeTables(const std::vector<study::StudyRun>& 
   writeTextFileAtomically((root / "study_summary.csv").string(), study::summaryCsv(summary));
   writeTextFileAtomically((root / "study_contributions.csv").string(),
                           study::contributionsCsv(summary));
+  const std::string seeds =
+      plan.first_seed == plan.last_seed
+          ? "seed " + std::to_string(plan.first_seed)
+          : "seeds " + std::to_string(plan.first_seed) + "-" + std::to_string(plan.last_seed);
   std::string md = "# Study results\n\nScale " + formatShort(plan.scale) +
-                   " of the presets' 20 mm box, " + std::to_string(plan.seeds) +
-                   " seed(s) per case; mean ± standard deviation over seeds.\n\n" +
+                   " of the presets' 20 mm box, " + seeds +
+                   " per case; mean ± standard deviation over seeds.\n\n" +
                    study::summaryMarkdown(summary);
   if (figures) {
     md += "\n";
@@ -214,7 +238,7 @@ int runStudyCommand(const Args& args) {
   const Arguments a(args, {"study",
                            {"--out", "--seeds", "--scale", "--presets", "--arrangements", "--fills",
                             "--t-end", "--loading", "--figures"},
-                           {},
+                           {"--tables-only"},
                            0});
   study::StudyPlan plan;
   for (const StudyPreset& p : kStudyPresets) plan.presets.emplace_back(p.name);
@@ -225,10 +249,10 @@ int runStudyCommand(const Args& args) {
   if (auto v = a.value("--fills"))
     plan.fills =
         parseNames(*v, "--fills", {PackingFill::Original, PackingFill::Complete}, fillName);
-  if (auto v = a.number("--seeds", 1, false, "must be an integer 1..100")) {
-    if (*v != std::floor(*v))
-      throw InputError::field("--seeds", *a.value("--seeds"), "must be an integer 1..100");
-    plan.seeds = static_cast<int>(*v);
+  if (auto v = a.value("--seeds")) {
+    const auto seeds = parseSeeds(*v);
+    plan.first_seed = seeds.first;
+    plan.last_seed = seeds.second;
   }
   plan.scale = a.number("--scale", 0, true, "must be in (0, 10]").value_or(1.0);
   plan.t_end = a.number("--t-end", 0, true, "must be a duration > 0 (s)");
@@ -240,16 +264,18 @@ int runStudyCommand(const Args& args) {
     plan.loading = loading.front();
   }
   const bool figures = a.onOff("--figures", true);
+  const bool tables_only = a.flag("--tables-only");
   const std::string out = a.value("--out").value_or("study");
   const std::vector<study::StudyCase> cases = study::planStudy(plan);
   ensureDirectory(out);
   const std::filesystem::path root(out);
 
   std::fprintf(stderr,
-               "study: %zu runs (%zu presets x %zu arrangements x %zu fills x %d seeds), scale %g, "
-               "into %s\n",
+               "study: %zu runs (%zu presets x %zu arrangements x %zu fills x seeds %d-%d), scale "
+               "%g, %s %s\n",
                cases.size(), plan.presets.size(), plan.arrangements.size(), plan.fills.size(),
-               plan.seeds, plan.scale, out.c_str());
+               plan.first_seed, plan.last_seed, plan.scale,
+               tables_only ? "tables only, from the finished runs in" : "into", out.c_str());
   // A finished run is reused only if it was made with this case's scene: a study resumed
   // with another --scale, --t-end or --loading, or by a build with other presets, would
   // otherwise mix its runs into the tables. Checked before anything runs.
@@ -257,6 +283,7 @@ int runStudyCommand(const Args& args) {
   for (const study::StudyCase& c : cases) {
     const std::filesystem::path dir = root / "runs" / c.runName();
     for (const char* kept : {"run.json", "specimen.h5", "checkpoint.h5"}) {
+      if (tables_only && std::string(kept) != "run.json") continue;  // nothing will run
       if (!std::filesystem::exists(dir / kept)) continue;
       if (!sameScene((dir / "scene.json").string(), c.scene)) {
         throw InputError::field("--out", out,
@@ -268,7 +295,7 @@ int runStudyCommand(const Args& args) {
     }
   }
   std::vector<study::StudyRun> runs;
-  std::vector<std::string> failures;
+  std::vector<std::string> failures, not_run;
   const auto start = std::chrono::steady_clock::now();
   // The time left, from the time per particle of the runs done here (a WG Cu 3.5 run has
   // 3.5 times the grains of an NG Cu 2.0 one and took 7 times as long; by runs alone the
@@ -287,6 +314,10 @@ int runStudyCommand(const Args& args) {
     study::StudyRun run;
     run.study_case = c;
     const bool resumed = runFromJson((dir / "run.json").string(), run);
+    if (!resumed && tables_only) {
+      not_run.push_back(c.runName());
+      continue;
+    }
     if (!resumed) {
       ensureDirectory(dir.string());
       writeTextFileAtomically((dir / "scene.json").string(), dumpScene(c.scene) + "\n");
@@ -319,12 +350,19 @@ int runStudyCommand(const Args& args) {
                  left > 0.0 ? (", about " + formatDuration(left) + " left").c_str() : "");
   }
 
+  if (tables_only && runs.empty())
+    throw InputError::field("--out", out, "holds no finished run of these cases (--tables-only)");
   const std::vector<study::CaseSummary> summary = writeTables(runs, plan, root, figures);
   std::fputs(study::summaryMarkdown(summary).c_str(), stdout);
   std::fprintf(
       stderr,
       "study: wrote study_runs.csv, study_summary.csv, study_contributions.csv, study.md%s to %s\n",
       figures ? " and the figures" : "", out.c_str());
+  if (!not_run.empty()) {
+    std::fprintf(stderr, "study: %zu of %zu runs not finished in %s, left out of the tables:\n",
+                 not_run.size(), cases.size(), out.c_str());
+    for (const std::string& name : not_run) std::fprintf(stderr, "  %s\n", name.c_str());
+  }
   if (!failures.empty()) {
     std::fprintf(stderr, "study: %zu of %zu runs failed:\n", failures.size(), cases.size());
     for (const std::string& f : failures) std::fprintf(stderr, "  %s\n", f.c_str());

@@ -134,6 +134,7 @@ const std::vector<Command>& commands() {
        "usage: soilfabric-cli study [--out DIR] [--seeds N] [--scale S] [--presets LIST]\n"
        "                            [--arrangements LIST] [--fills LIST] [--t-end T]\n"
        "                            [--loading dynamic|quasi-static] [--figures on|off]\n"
+       "                            [--tables-only]\n"
        "  Packs, compacts and analyses every case of the original study: the grading\n"
        "  presets ng-cu2.0, ng-cu2.5, wg-cu3.0, wg-cu3.5 x layer-wise and discrete x\n"
        "  original and complete fill x seeds 1..N, each with the preset's parameters. A\n"
@@ -144,7 +145,8 @@ const std::vector<Command>& commands() {
        "  study_contributions.csv, study.md and the figures pf_number_vs_cu.png,\n"
        "  pf_mass_vs_cu.png, overlap_zone_vs_cu.png and contributions_PRESET.png.\n"
        "  --out DIR        (default ./study)\n"
-       "  --seeds N        seeds per case (default 3)\n"
+       "  --seeds N        seeds 1..N per case (default 3); A-B for seeds A..B, to share\n"
+       "                   the seeds among machines (copy their runs/ into one DIR)\n"
        "  --scale S        container edges x S (default 1: the presets' 20 mm box)\n"
        "  --presets LIST   comma-separated subset of the presets\n"
        "  --arrangements   layer-wise,discrete (default both)\n"
@@ -152,6 +154,8 @@ const std::vector<Command>& commands() {
        "  --t-end T        time limit of every compaction (s), instead of the presets'\n"
        "  --loading L      dynamic (the presets'), or quasi-static: each stage first\n"
        "                   minimised onto its load; faster, another K0 (docs/analysis.md)\n"
+       "  --tables-only    run nothing: the tables and figures of the runs finished in\n"
+       "                   DIR, the unfinished ones listed\n"
        "  A finished run is reused only if made with the same scene.\n"
        "  The full study at scale 1 takes days on a 2-core machine: docs/study.md.\n",
        runStudyCommand},

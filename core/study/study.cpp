@@ -37,8 +37,10 @@ std::string StudyCase::runName() const {
 std::vector<StudyCase> planStudy(const StudyPlan& plan) {
   if (!(plan.scale > 0.0 && plan.scale <= 10.0))
     throw InputError::field("--scale", format("%g", plan.scale), "must be in (0, 10]");
-  if (plan.seeds < 1 || plan.seeds > 100)
-    throw InputError::field("--seeds", std::to_string(plan.seeds), "must be 1..100");
+  if (!(1 <= plan.first_seed && plan.first_seed <= plan.last_seed && plan.last_seed <= 100))
+    throw InputError::field("--seeds",
+                            std::to_string(plan.first_seed) + "-" + std::to_string(plan.last_seed),
+                            "must be seeds 1..100, the first not above the last");
   std::vector<StudyCase> cases;
   for (const std::string& name : plan.presets) {
     const StudyPreset* preset = nullptr;
@@ -63,7 +65,7 @@ std::vector<StudyCase> planStudy(const StudyPlan& plan) {
     const GsdReport gsd = makeGsdReport(base.gsd, base.specimen);
     for (Arrangement arrangement : plan.arrangements) {
       for (PackingFill fill : plan.fills) {
-        for (int seed = 1; seed <= plan.seeds; ++seed) {
+        for (int seed = plan.first_seed; seed <= plan.last_seed; ++seed) {
           StudyCase c;
           c.preset = name;
           c.scene = base;

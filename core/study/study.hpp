@@ -31,14 +31,16 @@ struct StudyPlan {
   std::vector<std::string> presets;  ///< Names in kStudyPresets.
   std::vector<Arrangement> arrangements{Arrangement::LayerWise, Arrangement::Discrete};
   std::vector<PackingFill> fills{PackingFill::Original, PackingFill::Complete};
-  int seeds = 3;                   ///< Seeds 1..seeds per case.
+  int first_seed = 1;  ///< Seeds first_seed..last_seed per case.
+  int last_seed = 3;
   double scale = 1.0;              ///< Container edges x scale (-): 1 is the presets' 20 mm box.
   std::optional<double> t_end;     ///< Replaces time.t_end of every case (s) when set.
   std::optional<Loading> loading;  ///< Replaces oedometer.loading of every case when set.
 };
 
 /// The runs of `plan`, presets in order, then arrangement, fill, seed. Throws InputError
-/// naming an unknown preset or a scale outside (0, 10].
+/// naming an unknown preset, a scale outside (0, 10] or seeds outside 1 <= first <= last
+/// <= 100.
 std::vector<StudyCase> planStudy(const StudyPlan& plan);
 
 /// What one run gave.

@@ -446,6 +446,48 @@ class TestCli : public QObject {
     QVERIFY(summary.open(QIODevice::ReadOnly));
     QVERIFY(summary.readAll() == before);
     summary.close();
+    // Seeds shared among machines: seed 1's record (run.json and scene.json, as kept in
+    // docs/study-results) copied beside a run of seed 2 alone; --tables-only over both
+    // gives the tables of the study that ran both.
+    const QString merged = dir.filePath("m");
+    QStringList merged_args = args;
+    merged_args[merged_args.indexOf("--out") + 1] = merged;
+    QStringList tables_only = merged_args;
+    tables_only << "--tables-only";
+    const CliResult empty = runCli(tables_only, true);
+    QCOMPARE(empty.exit_code, 2);
+    QVERIFY2(empty.err.contains("no finished run"), qPrintable(empty.err));
+    QVERIFY(!QFile::exists(merged + "/study_summary.csv"));
+    QVERIFY(!QFile::exists(merged + "/runs"));
+    const QString seed1 = "/runs/ng-cu2.0_discrete_complete_seed-1/";
+    QVERIFY(QDir().mkpath(merged + seed1));
+    for (const char* f : {"run.json", "scene.json"})
+      QVERIFY(QFile::copy(dir.filePath("s") + seed1 + f, merged + seed1 + f));
+    QStringList second = merged_args;
+    second[second.indexOf("--seeds") + 1] = "2-2";
+    const CliResult one_of_two = runCli(tables_only, true);  // seed 2 not there yet
+    QVERIFY2(one_of_two.exit_code == 0, qPrintable(one_of_two.err));
+    QVERIFY2(one_of_two.err.contains("1 of 2 runs not finished") &&
+                 one_of_two.err.contains("  ng-cu2.0_discrete_complete_seed-2"),
+             qPrintable(one_of_two.err));
+    const CliResult only_two = runCli(second, true);
+    QVERIFY2(only_two.exit_code == 0, qPrintable(only_two.err));
+    QVERIFY2(only_two.err.contains("study: 1/1 ng-cu2.0_discrete_complete_seed-2"),
+             qPrintable(only_two.err));
+    const CliResult both = runCli(tables_only, true);
+    QVERIFY2(both.exit_code == 0, qPrintable(both.err));
+    QCOMPARE(both.err.count("done before"), 2);
+    QVERIFY(!both.err.contains("not finished"));
+    QFile merged_summary(merged + "/study_summary.csv");
+    QVERIFY(merged_summary.open(QIODevice::ReadOnly));
+    QVERIFY(merged_summary.readAll() == before);
+    for (const char* bad : {"0", "3-2", "2-", "-2", "1-101", "x"}) {
+      QStringList b = merged_args;
+      b[b.indexOf("--seeds") + 1] = bad;
+      const CliResult refused = runCli(b, true);
+      QCOMPARE(refused.exit_code, 2);
+      QVERIFY2(refused.err.contains("--seeds"), qPrintable(refused.err));
+    }
     QCOMPARE(runCli({"study", "--presets", "ng-cu2.0", "--fills", "sideways"}).exit_code, 2);
     QCOMPARE(runCli({"study", "--presets", "ng-cu9"}).exit_code, 2);
     // Resumed with another time limit: refused before anything runs, naming the run, and

@@ -39,7 +39,7 @@ class TestStudy : public QObject {
   void planCoversEveryCombination() {
     StudyPlan plan;
     plan.presets = {"ng-cu2.0", "wg-cu3.5"};
-    plan.seeds = 2;
+    plan.last_seed = 2;
     plan.scale = 0.5;
     const auto cases = planStudy(plan);
     QCOMPARE(cases.size(), std::size_t(2 * 2 * 2 * 2));
@@ -52,6 +52,20 @@ class TestStudy : public QObject {
     QCOMPARE(QString::fromStdString(cases.back().grading), QString("WG"));
   }
 
+  void aSeedRangeTakesOnlyItsSeeds() {
+    StudyPlan plan;
+    plan.presets = {"ng-cu2.0"};
+    plan.arrangements = {Arrangement::Discrete};
+    plan.fills = {PackingFill::Original};
+    plan.first_seed = 2;
+    plan.last_seed = 3;
+    const auto cases = planStudy(plan);
+    QCOMPARE(cases.size(), std::size_t(2));
+    QCOMPARE(QString::fromStdString(cases.front().runName()),
+             QString("ng-cu2.0_discrete_original_seed-2"));
+    QCOMPARE(cases.back().scene.specimen.seed, std::uint64_t(3));
+  }
+
   void badPlansAreRefused() {
     StudyPlan plan;
     plan.presets = {"ng-cu9"};
@@ -59,6 +73,12 @@ class TestStudy : public QObject {
     plan.presets = {"ng-cu2.0"};
     plan.scale = 0;
     QVERIFY_THROWS_EXCEPTION(InputError, planStudy(plan));
+    plan.scale = 1;
+    for (const auto& [first, last] : {std::pair{0, 2}, std::pair{3, 2}, std::pair{1, 101}}) {
+      plan.first_seed = first;
+      plan.last_seed = last;
+      QVERIFY_THROWS_EXCEPTION(InputError, planStudy(plan));
+    }
   }
 
   void spreadIsMeanAndSampleDeviation() {
@@ -72,7 +92,7 @@ class TestStudy : public QObject {
   void summaryGroupsSeedsAndSharesAddUp() {
     StudyPlan plan;
     plan.presets = {"ng-cu2.0"};
-    plan.seeds = 2;
+    plan.last_seed = 2;
     plan.arrangements = {Arrangement::Discrete};
     plan.fills = {PackingFill::Complete};
     const auto cases = planStudy(plan);
