@@ -3,8 +3,11 @@
 // identical results on a rerun, and the frames it records.
 #include <QtTest>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "common/error.hpp"
@@ -319,6 +322,46 @@ class TestCompaction : public QObject {
     QVERIFY(pairs > 0);
     scene.time.frame_every = 0.0;
     QVERIFY(compact(cubicStack(), scene).frames.empty());
+  }
+
+  void identicalForOneAndTwoThreads() {
+    // 5,832 grains (18^3: above the engine's serial limit of 2,048 grains and over two of
+    // its chunks of 4,096), radii 0.97-1.03 mm on a 2 mm lattice, so that about half the
+    // neighbours start overlapping and every chunk has forces from the first step:
+    // collisions, the servo, wall loads, the energy check and, quasi-statically, FIRE's
+    // global sums. Cut at the time limit: the series, contacts, walls and end state are
+    // the same to the bit for one and two threads.
+    constexpr int kSide = 18;
+    ParticleSet lattice;
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> radius(0.97 * kR, 1.03 * kR);
+    for (int k = 0; k < kSide; ++k)
+      for (int j = 0; j < kSide; ++j)
+        for (int i = 0; i < kSide; ++i)
+          lattice.add(2 * kR * (Vec3(i, j, k) - Vec3::Constant(0.5 * (kSide - 1))), radius(random),
+                      2650.0, 0);
+    Scene scene = oedometerScene();
+    scene.specimen.container = Container::box(Vec3::Constant(2 * kR * kSide));
+    scene.oedometer->stress = 1e5;
+    scene.time.t_end = 1e-4;
+    const int threads = omp_get_max_threads();
+    for (Loading loading : {Loading::Dynamic, Loading::QuasiStatic}) {
+      scene.oedometer->loading = loading;
+      omp_set_num_threads(1);
+      const CompactionResult one = compact(lattice, scene);
+      omp_set_num_threads(2);
+      const CompactionResult two = compact(lattice, scene);
+      omp_set_num_threads(threads);
+      QCOMPARE(one.end, CompactionEnd::TimeLimit);
+      QVERIFY(one.steps > 500);
+      QVERIFY(one.series.piston_stress.back() > 0.0);  // the piston reached the grains
+      QVERIFY(!one.contacts.empty());
+      QVERIFY(one.series == two.series);
+      QVERIFY(one.contacts == two.contacts);
+      QVERIFY(one.walls == two.walls);
+      QVERIFY(one.particles == two.particles);
+      QCOMPARE(one.steps, two.steps);
+    }
   }
 
   void rerunGivesIdenticalSeries() {
