@@ -369,6 +369,7 @@ void Simulation::computeForcesFor() {
   // list order, the order in which the gather visits a particle's pairs, so the sums are
   // bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
   const bool scatter = n <= kParallelFrom || omp_get_max_threads() == 1;
+  const bool keep = !scatter || keep_pair_results_;
   if (scatter) {
     for (std::size_t i = 0; i < n; ++i) {
       force_[i] = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero());
@@ -407,7 +408,8 @@ void Simulation::computeForcesFor() {
     const double m_eff = pair_m_eff_[kk];
     const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
                                                             pair_gn_[kk], pp, dt, shear_[kk]);
-    pair_result_[kk].force = c.force;
+    PairResult result;
+    result.force = c.force;
     Vec3 rolling_moment = Vec3::Zero();
     if (Rolling && pp.beta > 0.0) {
       const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
@@ -416,17 +418,19 @@ void Simulation::computeForcesFor() {
     }
     // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
     // Without friction there is no tangential force: the lever stays zero, as set.
-    if constexpr (Friction) pair_result_[kk].lever = normal.cross(c.force - c.fn * normal);
+    if constexpr (Friction) result.lever = normal.cross(c.force - c.fn * normal);
     if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
-    pair_fn_[kk] = c.fn;
     pair_overlap_[kk] = overlap;
+    if (keep) {
+      pair_result_[kk] = result;
+      pair_fn_[kk] = c.fn;
+    }
     if (scatter) {
-      const PairResult& r = pair_result_[kk];
-      force_[i] += r.force;
-      if (Friction) torque_[i] -= p_.radius[i] * r.lever;
+      force_[i] += result.force;
+      if (Friction) torque_[i] -= p_.radius[i] * result.lever;
       if (Rolling) torque_[i] += rolling_moment;
-      force_[j] -= r.force;
-      if (Friction) torque_[j] -= p_.radius[j] * r.lever;
+      force_[j] -= result.force;
+      if (Friction) torque_[j] -= p_.radius[j] * result.lever;
       if (Rolling) torque_[j] -= rolling_moment;
     }
   }
@@ -545,7 +549,11 @@ StepStatus Simulation::step(std::int64_t count) {
     wall_force_before_ = wall_force_;
     for (Wall& w : walls_) w.point += dt * w.velocity;
     if (needsRebuild()) buildNeighbourList();
+    // The pair results are read after the last step and at the checks below (whose
+    // failure ends the call).
+    keep_pair_results_ = s + 1 == count || (steps_ + 1) % kFiniteCheckEvery == 0;
     computeForces();
+    keep_pair_results_ = true;
     // Work of the moving walls on the particles over the step (trapezoid rule: exact
     // for a force growing linearly, as when a wall first touches a particle).
     for (std::size_t w = 0; w < walls_.size(); ++w) {
