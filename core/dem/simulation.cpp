@@ -332,9 +332,9 @@ ContactFeatures contactFeatures(const SimulationSettings& s) {
   return f;
 }
 
-void Simulation::computeForces() {
+void Simulation::computeForces(bool keep_pair_results) {
   // One instantiation per combination of features, chosen once per step.
-  using Kernel = void (Simulation::*)();
+  using Kernel = void (Simulation::*)(bool);
   static constexpr Kernel kernels[16] = {
       &Simulation::computeForcesFor<false, false, false, false>,
       &Simulation::computeForcesFor<false, false, false, true>,
@@ -355,11 +355,11 @@ void Simulation::computeForces() {
   };
   const ContactFeatures& f = features_;
   (this->*kernels[(f.friction ? 8 : 0) + (f.damping ? 4 : 0) + (f.rolling ? 2 : 0) +
-                  (f.gravity ? 1 : 0)])();
+                  (f.gravity ? 1 : 0)])(keep_pair_results);
 }
 
 template <bool Friction, bool Damping, bool Rolling, bool Gravity>
-void Simulation::computeForcesFor() {
+void Simulation::computeForcesFor(bool keep_pair_results) {
   const std::size_t n = p_.size();
   const double dt = settings_.dt;
   const ContactParameters& pp = settings_.particle;
@@ -369,7 +369,7 @@ void Simulation::computeForcesFor() {
   // list order, the order in which the gather visits a particle's pairs, so the sums are
   // bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
   const bool scatter = n <= kParallelFrom || omp_get_max_threads() == 1;
-  const bool keep = !scatter || keep_pair_results_;
+  const bool keep = !scatter || keep_pair_results;
   if (scatter) {
     for (std::size_t i = 0; i < n; ++i) {
       force_[i] = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero());
@@ -549,11 +549,10 @@ StepStatus Simulation::step(std::int64_t count) {
     wall_force_before_ = wall_force_;
     for (Wall& w : walls_) w.point += dt * w.velocity;
     if (needsRebuild()) buildNeighbourList();
-    // The pair results are read after the last step and at the checks below (whose
-    // failure ends the call).
-    keep_pair_results_ = s + 1 == count || (steps_ + 1) % kFiniteCheckEvery == 0;
-    computeForces();
-    keep_pair_results_ = true;
+    // The checks below end the call when they fail, so the pair results are read only
+    // after them and after the last step: only those steps keep them.
+    const bool checked = (steps_ + 1) % kFiniteCheckEvery == 0 || s + 1 == count;
+    computeForces(checked);
     // Work of the moving walls on the particles over the step (trapezoid rule: exact
     // for a force growing linearly, as when a wall first touches a particle).
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -570,7 +569,7 @@ StepStatus Simulation::step(std::int64_t count) {
     }
     time_ += dt;
     ++steps_;
-    if (steps_ % kFiniteCheckEvery == 0 || s + 1 == count) {
+    if (checked) {
       bool finite = true;
 #pragma omp parallel for schedule(static) reduction(&& : finite) if (n > kParallelFrom)
       for (std::size_t i = 0; i < n; ++i)

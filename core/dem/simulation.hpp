@@ -184,9 +184,13 @@ class Simulation {
   void buildWallList(double reach, const std::vector<Vec3>* slot_shear = nullptr,
                      const std::vector<Vec3>* slot_rolling = nullptr);
   void deriveListArrays();  // per-pair masses, damping and incidence lists from pairs_
-  void computeForces();
+  // keep_pair_results: whether pair_result_ and pair_fn_ must hold this computation's
+  // contacts afterwards. The gather always needs them; on one thread, where the pair loop
+  // adds the forces itself, only the steps after which they may be read do, which spares
+  // most of its stores.
+  void computeForces(bool keep_pair_results = true);
   template <bool Friction, bool Damping, bool Rolling, bool Gravity>
-  void computeForcesFor();
+  void computeForcesFor(bool keep_pair_results);
   bool needsRebuild() const;
   void driveServoWalls();
 
@@ -222,11 +226,6 @@ class Simulation {
   std::vector<PairResult> pair_result_;
   std::vector<Vec3> pair_rolling_moment_;  // on i (N m), only when rolling is on
   std::vector<double> pair_fn_, pair_overlap_;
-  // Whether this force computation must keep each contact's force, lever and fn in
-  // pair_result_ and pair_fn_. The gather always needs them; on one thread, where the
-  // pair loop adds the forces itself, only the steps after which they may be read do
-  // (the last of a step() call and the checks), which spares most of its stores.
-  bool keep_pair_results_ = true;
   std::vector<double> pair_m_eff_, pair_gn_;  // effective mass (kg) and normal damping (1/s)
   std::vector<double> wall_gn_;               // normal damping of each particle on a wall (1/s)
   // Per particle, the pairs it is in (CSR), for a fixed-order sum.
