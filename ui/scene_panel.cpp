@@ -108,8 +108,9 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
             tr("Rolling moment capped at η μ |Fn| R"), [](Scene& s) { return &s.contact.eta; });
 
   addOptional(contact, "contact.restitution", tr("restitution e"), "-", 1.0,
-              tr("Replaces Gn pair by pair when set, 0 < e <= 1"), tr("off: use Gn"),
-              [](Scene& s) { return &s.contact.restitution; });
+              tr("Rebound of a binary collision, 0 < e <= 1: sets Gn pair by pair, with or without "
+                 "tension"),
+              tr("off: use Gn"), [](Scene& s) { return &s.contact.restitution; });
   tension_ = new QCheckBox(tr("damped normal force may pull"), this);
   tension_->setToolTip(tr("contact.tension: off clamps the normal force at zero"));
   contact->addRow(tr("tension"), tension_);

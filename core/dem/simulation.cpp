@@ -230,7 +230,8 @@ void Simulation::setUpParticles() {
   made_particle_restitution_ = settings_.particle.restitution;
   made_wall_restitution_ = settings_.wall.restitution;
   wall_gn_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) wall_gn_[i] = normalDamping(settings_.wall, mass_[i]);
+  const NormalDamping wall_damping(settings_.wall);
+  for (std::size_t i = 0; i < n; ++i) wall_gn_[i] = wall_damping(mass_[i]);
   features_ = contactFeatures(settings_);
   force_.assign(n, Vec3::Zero());
   torque_.assign(n, Vec3::Zero());

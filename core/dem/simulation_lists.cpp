@@ -169,14 +169,15 @@ void Simulation::deriveListArrays() {
     pair_overlap_[k] = springs ? kSpringsCarried : 0.0;
   }
   // Damping depends on the pair's masses only: computed here, not at every step (the
-  // restitution conversion costs a log and two square roots).
+  // restitution conversion is solved once per law).
   pair_m_eff_.resize(m);
   pair_gn_.resize(m);
+  const NormalDamping damping(settings_.particle);
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::size_t k = 0; k < m; ++k) {
     const auto i = static_cast<std::size_t>(pairs_[k].i), j = static_cast<std::size_t>(pairs_[k].j);
     pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
-    pair_gn_[k] = normalDamping(settings_.particle, pair_m_eff_[k]);
+    pair_gn_[k] = damping(pair_m_eff_[k]);
   }
   // Incidence lists: pair k appears for i as k and for j as ~k (bitwise not).
   incidence_offset_.assign(n + 1, 0);

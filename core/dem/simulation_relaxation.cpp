@@ -56,9 +56,9 @@ void Simulation::setNormalRestitution(std::optional<double> e) {
   }
   settings_.particle.restitution = e ? e : made_particle_restitution_;
   settings_.wall.restitution = e ? e : made_wall_restitution_;
-  for (std::size_t i = 0; i < p_.size(); ++i) wall_gn_[i] = normalDamping(settings_.wall, mass_[i]);
-  for (std::size_t k = 0; k < pair_gn_.size(); ++k)
-    pair_gn_[k] = normalDamping(settings_.particle, pair_m_eff_[k]);
+  const NormalDamping wall_damping(settings_.wall), pair_damping(settings_.particle);
+  for (std::size_t i = 0; i < p_.size(); ++i) wall_gn_[i] = wall_damping(mass_[i]);
+  for (std::size_t k = 0; k < pair_gn_.size(); ++k) pair_gn_[k] = pair_damping(pair_m_eff_[k]);
   features_ = contactFeatures(settings_);
 }
 

@@ -32,7 +32,7 @@ constexpr double kQuasiStaticRatio = 0.01;
 // Its minimisation damps collisions to this restitution: with the method's damping
 // (restitution about 0.999 for fine grains) grains the piston knocks loose fly on, and a
 // loose specimen turned into a gas that FIRE could not stop (docs/analysis.md).
-constexpr double kQuasiStaticRestitution = 0.1;
+constexpr double kQuasiStaticRestitution = 0.25;
 // FIRE's step may grow to this fraction of the stable limit sqrt(2 m_min / k), about
 // 0.28 sqrt(m_min / k): the densification's 0.3 (packing/column_densification.cpp).
 constexpr double kQuasiStaticMaxStep = 0.2;

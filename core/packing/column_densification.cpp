@@ -81,9 +81,9 @@ dem::SimulationSettings settingsFor(const Relaxation& r) {
   law.kn = r.kn;
   law.kt = r.kn;
   law.gt = 0.0;
-  law.mu = 0.0;           // frictionless: grains slide into the densest state the grading allows
-  law.beta = 0.0;         // no rolling resistance
-  law.restitution = 0.1;  // strongly damped: collisions lose 99 % of their energy
+  law.mu = 0.0;            // frictionless: grains slide into the densest state the grading allows
+  law.beta = 0.0;          // no rolling resistance
+  law.restitution = 0.25;  // strongly damped: collisions lose 94 % of their energy
   dem::SimulationSettings s;
   s.particle = law;
   s.wall = law;

@@ -75,7 +75,7 @@ struct ContactSection {
   double kt = 2.0e7;                  ///< Tangential stiffness (N/m).
   double gn = 1.6e4;                  ///< Normal viscous damping per effective mass (1/s).
   double gt = 0.8e4;                  ///< Tangential viscous damping per effective mass (1/s).
-  std::optional<double> restitution;  ///< Replaces gn pair by pair when set (-).
+  std::optional<double> restitution;  ///< Collision restitution; replaces gn when set (-).
   bool tension = false;               ///< Whether the damped normal force may pull.
   double mu = 0.5;                    ///< Coulomb friction coefficient (-).
   double beta = 0.12;                 ///< Rolling stiffness factor, Kr = beta Kt (-).

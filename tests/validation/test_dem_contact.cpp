@@ -9,6 +9,7 @@
 #include <random>
 
 #include "common/error.hpp"
+#include "dem/contact_parameters.hpp"
 #include "dem/rolling_resistance.hpp"
 #include "dem/simulation.hpp"
 #include "validation/analytic_setup.hpp"
@@ -66,26 +67,37 @@ class TestDemContact : public QObject {
   void dampedImpactGivesTheRestitutionAsked_data() {
     QTest::addColumn<double>("e");
     QTest::addColumn<double>("r2");
-    QTest::newRow("e 0.5 equal") << 0.5 << 1e-3;
-    QTest::newRow("e 0.5 unequal") << 0.5 << 1.6e-3;
-    QTest::newRow("e 0.9 unequal") << 0.9 << 0.7e-3;
-    QTest::newRow("e 0.2 unequal") << 0.2 << 1.3e-3;
+    QTest::addColumn<bool>("tension");
+    QTest::newRow("e 0.5 equal") << 0.5 << 1e-3 << true;
+    QTest::newRow("e 0.5 unequal") << 0.5 << 1.6e-3 << true;
+    QTest::newRow("e 0.9 unequal") << 0.9 << 0.7e-3 << true;
+    QTest::newRow("e 0.2 unequal") << 0.2 << 1.3e-3 << true;
+    // Without tension the contact ends when the force reaches zero, before the overlap
+    // closes: the conversion solves for that law (underdamped, critical, overdamped).
+    QTest::newRow("no tension, e 0.5 equal") << 0.5 << 1e-3 << false;
+    QTest::newRow("no tension, e 0.9 unequal") << 0.9 << 0.7e-3 << false;
+    QTest::newRow("no tension, e 0.2 unequal") << 0.2 << 1.3e-3 << false;
+    QTest::newRow("no tension, e 0.1 overdamped") << 0.1 << 1.3e-3 << false;
+    QTest::newRow("no tension, e 0.02 overdamped") << 0.02 << 1.6e-3 << false;
   }
   void dampedImpactGivesTheRestitutionAsked() {
     QFETCH(double, e);
     QFETCH(double, r2);
+    QFETCH(bool, tension);
     const double r1 = 1e-3, kn = 2e7;
     ParticleSet ps = spheres({{Vec3(-r1 - 1e-6, 0, 0), r1}, {Vec3(r2 + 1e-6, 0, 0), r2}});
     ps.velocity[0] = Vec3(0.2, 0, 0);
     SimulationSettings s = frictionless(kn, 0.0);
-    s.particle.restitution = e;  // tension allowed: the conversion is exact
+    s.particle.restitution = e;
+    s.particle.tension = tension;
     const double m_eff = mass(r1) * mass(r2) / (mass(r1) + mass(r2));
     s.dt = std::sqrt(m_eff / kn) / 2000.0;
     Simulation sim(ps, {}, s);
     collide(sim, 2000000);
     const ParticleSet after = sim.state();
     const double measured = (after.velocity[1].x() - after.velocity[0].x()) / 0.2;
-    QVERIFY2(std::abs(measured - e) < 2e-3, qPrintable(QString::number(measured)));
+    QVERIFY2(std::abs(measured - e) < 2e-3 * std::max(e, 0.2),
+             qPrintable(QString::number(measured)));
     // Momentum is conserved whatever the damping.
     const double p0 = mass(r1) * 0.2;
     const double p1 = mass(r1) * after.velocity[0].x() + mass(r2) * after.velocity[1].x();
@@ -118,6 +130,44 @@ class TestDemContact : public QObject {
     QVERIFY2(std::abs(elastic - 1.0) < 2e-3, qPrintable(QString::number(elastic)));
     for (const double bad : {0.0, -0.5, 1.5}) {
       QVERIFY_THROWS_EXCEPTION(InputError, sim.setNormalRestitution(bad));
+    }
+  }
+
+  void restitutionWithoutTensionMatchesTheIntegratedContact_data() {
+    QTest::addColumn<double>("zeta");
+    for (double z : {0.02, 0.3, 0.7071, 0.95, 1.0, 1.05, 2.0, 6.0})
+      QTest::newRow(qPrintable(QString("zeta %1").arg(z))) << z;
+  }
+  void restitutionWithoutTensionMatchesTheIntegratedContact() {
+    // x'' + 2 zeta x' + x = 0 from x = 0, x' = 1 (unit approach speed and 1/omega),
+    // integrated by RK4 at 1/20000 of the time scale until the force x + 2 zeta x' is zero:
+    // the rebound speed there against the closed form.
+    QFETCH(double, zeta);
+    const double h = 5e-5 / std::max(1.0, zeta);
+    double x = 0.0, v = 1.0;
+    const auto acceleration = [&](double xs, double vs) { return -2.0 * zeta * vs - xs; };
+    while (true) {
+      const double k1x = v, k1v = acceleration(x, v);
+      const double k2x = v + 0.5 * h * k1v,
+                   k2v = acceleration(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+      const double k3x = v + 0.5 * h * k2v,
+                   k3v = acceleration(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+      const double k4x = v + h * k3v, k4v = acceleration(x + h * k3x, v + h * k3v);
+      const double xn = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+      const double vn = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+      if (xn + 2.0 * zeta * vn <= 0.0 || xn <= 0.0) break;
+      x = xn;
+      v = vn;
+    }
+    const double closed = dem::restitutionWithoutTension(zeta);
+    QVERIFY2(std::abs(-v - closed) < 1e-3 * closed,
+             qPrintable(QString("%1 vs %2").arg(-v).arg(closed)));
+    // The conversion inverts it; with tension it is the textbook formula's inverse.
+    QVERIFY(std::abs(dem::dampingRatio(closed, false) - zeta) < 1e-9 * zeta);
+    if (zeta < 1.0) {
+      const double e_tension = std::exp(-zeta * std::numbers::pi / std::sqrt(1.0 - zeta * zeta));
+      QVERIFY(std::abs(dem::dampingRatio(e_tension, true) - zeta) < 1e-9 * zeta);
+      QVERIFY(closed > e_tension);  // the contact ends before the overlap closes
     }
   }
 
@@ -312,8 +362,9 @@ class TestDemContact : public QObject {
     QVERIFY(std::abs(0.002 - stuck.velocity[0].x()) < 0.999 * impulse);
     QVERIFY(std::abs(stuck.velocity[0].z() - slid.velocity[0].z()) <
             1e-3 * vn);  // normal part unchanged
-    // Without tension the damped force never pulls at the end: the rebound is a bit above e.
-    QVERIFY(slid.velocity[0].z() > e * vn && slid.velocity[0].z() < 1.2 * e * vn);
+    // Without tension too, the wall contact's damping gives the restitution asked.
+    QVERIFY2(std::abs(slid.velocity[0].z() - e * vn) < 2e-3 * e * vn,
+             qPrintable(QString::number(slid.velocity[0].z() / vn)));
   }
 
   void obliqueImpactWithTangentialPeriodOfTheNormalOne() {
