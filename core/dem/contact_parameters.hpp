@@ -31,7 +31,8 @@ ContactParameters wallContact(const ContactSection& c);
 /// The contact ends when the force reaches zero, before the overlap closes, so the
 /// rebound is faster than the textbook exp(-zeta pi / sqrt(1 - zeta^2)) (Schwager and
 /// Poeschel 2007): e = exp(-zeta (pi - a) / w), w = sqrt(1 - zeta^2),
-/// a = atan2(2 zeta w, 1 - 2 zeta^2), below critical damping; positive above it.
+/// a = atan2(2 zeta w, 1 - 2 zeta^2), below critical damping; exp(-2) at it; above it,
+/// still positive, from the overdamped motion.
 double restitutionWithoutTension(double zeta);
 
 /// The damping ratio zeta = Gn / (2 sqrt(Kn / m_eff)) (-) at which a binary collision
