@@ -55,8 +55,12 @@ NormalDamping::NormalDamping(const ContactParameters& p)
     : kn_(p.kn), gn_(p.gn), from_restitution_(p.restitution.has_value()), tension_(p.tension) {
   if (!from_restitution_) return;
   const double e = *p.restitution;
-  log2_e_ = e < 1.0 ? std::log(e) * std::log(e) : 0.0;
-  ratio_ = dampingRatio(e, p.tension);
+  // Each branch of operator() needs only its own constant.
+  if (tension_) {
+    log2_e_ = e < 1.0 ? std::log(e) * std::log(e) : 0.0;
+  } else {
+    ratio_ = dampingRatio(e, false);
+  }
 }
 
 double NormalDamping::operator()(double m_eff) const {

@@ -54,8 +54,8 @@ class NormalDamping {
   double gn_ = 0.0;  // the law's gn, without restitution (1/s)
   bool from_restitution_ = false;
   bool tension_ = false;
-  double log2_e_ = 0.0;  // ln^2 e, for the textbook formula (-)
-  double ratio_ = 0.0;   // damping ratio without tension (-)
+  double log2_e_ = 0.0;  // ln^2 e, for the textbook formula, with tension (-)
+  double ratio_ = 0.0;   // damping ratio, without tension (-)
 };
 
 /// NormalDamping(p)(m_eff), for a single pair.
