@@ -530,6 +530,52 @@ class TestDemContact : public QObject {
     QVERIFY(walls[0][1].point.x() < hi);  // the servo drove its wall in
   }
 
+  void pairForcesConserveMomentumAcrossSegments() {
+    // Enough spheres for the force loop's particle segments (a pair reaching into a later
+    // segment hands its reaction to the particle loop): with no walls and no gravity,
+    // every contact force has its reaction, so the total momentum stays what it was,
+    // through damped, sliding and rolling collisions, on one thread and on two.
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    ParticleSet ps;
+    for (int k = 0; k < 6144; ++k) {
+      ps.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 5e-5 * (k % 3), kDensity, -1);
+      ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 2.0;
+    }
+    SimulationSettings s;
+    s.dt = 2e-7;
+    s.particle.kn = s.particle.kt = 2e5;  // N/m: contacts of some 25 steps, many at a time
+    s.particle.mu = 0.5;
+    s.particle.beta = 0.12;
+    const auto momentum = [](const ParticleSet& p) {
+      Vec3 total = Vec3::Zero();
+      double scale = 0.0;  // sum of |m v| (kg m/s): what rounding is relative to
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        total += p.mass(i) * p.velocity[i];
+        scale += p.mass(i) * p.velocity[i].norm();
+      }
+      return std::pair{total, scale};
+    };
+    const auto [before, scale] = momentum(ps);
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      Simulation sim(ps, {}, s);
+      const double start = sim.kineticEnergy();
+      std::size_t most_contacts = 0;
+      for (int chunk = 0; chunk < 20; ++chunk) {
+        QVERIFY(sim.step(100).ok);
+        most_contacts = std::max(most_contacts, sim.particleContactCount());
+      }
+      QVERIFY(most_contacts > 100);
+      QVERIFY(sim.kineticEnergy() < 0.99 * start);  // the collisions were damped
+      const Vec3 after = momentum(sim.state()).first;
+      QVERIFY2((after - before).norm() < 1e-12 * scale,
+               qPrintable(QString("momentum changed by %1 of %2 kg m/s")
+                              .arg((after - before).norm())
+                              .arg(scale)));
+    }
+  }
+
   void specialisedForceLoopsGiveTheSameResults_data() {
     QTest::addColumn<double>("mu");
     QTest::addColumn<double>("beta");
