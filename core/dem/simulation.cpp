@@ -444,6 +444,10 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
+    // Most particles have neither: their sums are complete already.
+    if (crossing_offset_[i] == crossing_offset_[i + 1] &&
+        wall_near_offset_[i] == wall_near_offset_[i + 1])
+      continue;
     Vec3 f = force_[i];
     Vec3 t = torque_[i];
     // Fixed order: the segment's pairs (added above), the pairs from earlier segments as
