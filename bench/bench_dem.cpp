@@ -122,7 +122,8 @@ std::pair<ParticleSet, Container> denseSpecimen(const Scene& scene, const std::s
   return {packed.particles, box};
 }
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   if (argc < 4) {
     std::fprintf(stderr, "usage: bench_dem PRESET.json PARTICLES STEPS [CONTACT [generic]]\n");
     return 2;
@@ -184,3 +185,6 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "state digest %016llx\n", static_cast<unsigned long long>(digest));
   return 0;
 }
+}  // namespace
+
+int main(int argc, char** argv) { return bench::guardedMain(run, "bench_dem", argc, argv); }

@@ -111,9 +111,7 @@ void writeSynthetic(const std::string& dir, std::size_t side) {
   std::fclose(e);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr, "usage: bench_lammps_import N DIR\n");
     return 2;
@@ -137,4 +135,9 @@ int main(int argc, char** argv) {
               seconds(t0, t1), seconds(t1, t2), import_rss, seconds(t2, t3), bench::peakMemoryMiB(),
               100.0 * report.fabric.pfFractionNumber());
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bench::guardedMain(run, "bench_lammps_import", argc, argv);
 }

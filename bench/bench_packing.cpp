@@ -15,7 +15,8 @@
 
 using namespace soilfabric;
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   if (argc < 5) {
     std::fprintf(stderr, "usage: bench_packing PRESET.json PARTICLES ARRANGEMENT FILL [RUNS]\n");
     return 2;
@@ -54,3 +55,6 @@ int main(int argc, char** argv) {
               region(m.wall_layer_porosity).c_str(), r.specimen_height / r.container_height);
   return 0;
 }
+}  // namespace
+
+int main(int argc, char** argv) { return bench::guardedMain(run, "bench_packing", argc, argv); }

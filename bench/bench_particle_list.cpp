@@ -12,7 +12,8 @@
 
 using namespace soilfabric;
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   const std::string source = argc > 1 ? argv[1] : SOILFABRIC_SOURCE_DIR;
   Scene scene = loadScene(source + "/resources/scenes/wg-cu3.5.json");
   const double base_edge = scene.specimen.container.extent().x();
@@ -33,4 +34,9 @@ int main(int argc, char** argv) {
                 bench::peakMemoryMiB());
   }
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bench::guardedMain(run, "bench_particle_list", argc, argv);
 }

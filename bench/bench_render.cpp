@@ -149,9 +149,7 @@ void levelsTable(const std::shared_ptr<const Frame>& frame, int width, int heigh
   std::printf("wrote %s\n", png.c_str());
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: bench_render STATE.h5 [WIDTH HEIGHT [RUNS]]\n");
     return 2;
@@ -223,3 +221,6 @@ int main(int argc, char** argv) {
       memory_loaded, memory_first, memory_steady, bench::peakMemoryMiB(), runs + 1);
   return 0;
 }
+}  // namespace
+
+int main(int argc, char** argv) { return bench::guardedMain(run, "bench_render", argc, argv); }

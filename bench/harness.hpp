@@ -5,6 +5,8 @@
 #include <sys/resource.h>
 
 #include <cmath>
+#include <cstdio>
+#include <exception>
 #include <string>
 
 #include <algorithm>
@@ -16,6 +18,18 @@
 #include "scene/scene_reader.hpp"
 
 namespace soilfabric::bench {
+
+/// A bench's main: `body(argc, argv)`, with a bad argument or input (a missing scene, a
+/// corrupt file) reported on stderr with exit status 2, as the CLI does, instead of
+/// ending in std::terminate.
+inline int guardedMain(int (*body)(int, char**), const char* name, int argc, char** argv) {
+  try {
+    return body(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    return 2;
+  }
+}
 
 /// The scene at `path` with its container scaled (same shape) so that its particle list
 /// has about `particles` particles.
