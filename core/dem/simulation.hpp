@@ -229,8 +229,8 @@ class Simulation {
   std::vector<double> pair_m_eff_, pair_gn_;  // effective mass (kg) and normal damping (1/s)
   std::vector<double> wall_gn_;               // normal damping of each particle on a wall (1/s)
   // The pair loop's segments: particles [segment_begin_[s], segment_begin_[s + 1]) and
-  // the pairs they come first in, from segment_pair_begin_[s]. Chosen from the list alone
-  // (about equal pair counts), so sums do not depend on the thread count.
+  // the pairs they come first in, from segment_pair_begin_[s]. Chosen from the particle
+  // count alone, so sums do not depend on the thread count or on when the list was built.
   std::vector<std::size_t> segment_begin_, segment_pair_begin_;
   // Per particle, the pairs from an earlier segment that it is the second member of
   // (CSR, in list order): their reactions are added in the particle loop.

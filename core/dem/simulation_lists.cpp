@@ -184,21 +184,24 @@ void Simulation::deriveListArrays() {
     pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
     pair_gn_[k] = damping(pair_m_eff_[k]);
   }
-  // Segments of about equal pair counts, a power of two of them, each of at least
-  // kSegmentParticles on average: many enough that threads share them evenly (they take
-  // them as they come free), few enough that most pairs lie within one.
+  // Segments of equal particle counts, a power of two of them, each of at least
+  // kSegmentParticles: many enough that threads share them evenly (they take them as
+  // they come free), few enough that most pairs lie within one. They depend on n alone:
+  // which apart pairs a list holds, and so when it was built, changes no sum (a resumed
+  // run rebuilds at other steps than an uninterrupted one).
   std::size_t segments = 1;
   while (segments < kMaxSegments && 2 * segments * kSegmentParticles <= n) segments *= 2;
-  segment_begin_.assign(segments + 1, n);
-  segment_pair_begin_.assign(segments + 1, m);
-  segment_begin_[0] = 0;
-  segment_pair_begin_[0] = 0;
-  for (std::size_t s = 1; s < segments; ++s) {
-    std::size_t k = s * m / segments;
-    const std::size_t first = k < m ? static_cast<std::size_t>(pairs_[k].i) : n;
-    while (k > 0 && static_cast<std::size_t>(pairs_[k - 1].i) == first) --k;  // whole particles
-    segment_begin_[s] = std::max(first, segment_begin_[s - 1]);
-    segment_pair_begin_[s] = std::max(k, segment_pair_begin_[s - 1]);
+  segment_begin_.resize(segments + 1);
+  segment_pair_begin_.resize(segments + 1);
+  for (std::size_t s = 0; s <= segments; ++s) {
+    segment_begin_[s] = s * n / segments;
+    // The first pair whose first particle is in segment s (pairs_ is sorted by i).
+    segment_pair_begin_[s] =
+        static_cast<std::size_t>(std::lower_bound(pairs_.begin(), pairs_.end(), segment_begin_[s],
+                                                  [](const Pair& p, std::size_t i) {
+                                                    return static_cast<std::size_t>(p.i) < i;
+                                                  }) -
+                                 pairs_.begin());
   }
   // Crossing pairs, listed under their second particle in list order.
   crossing_offset_.assign(n + 1, 0);

@@ -27,6 +27,33 @@ ParticleSet spheres(const std::vector<std::pair<Vec3, double>>& centres_radii) {
   return ps;
 }
 
+// 6,144 spheres (above the parallel threshold, in four segments of the force loop and
+// more than one chunk of the chunked sums and list build) on a lattice, moving at random
+// in a box of six walls, one moving in, one servo-driven: every parallel loop runs.
+struct CollidingLattice {
+  ParticleSet particles;
+  std::vector<Wall> box;
+};
+CollidingLattice collidingLattice() {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  CollidingLattice c;
+  for (int k = 0; k < 6144; ++k) {
+    c.particles.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 5e-5 * (k % 3), kDensity,
+                    -1);  // no overlaps
+    c.particles.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 0.5;
+  }
+  const double lo = -0.6e-3, hi = 15 * 1.05e-3 + 0.6e-3;  // m, 0.1 mm from the largest
+  const double top = 23 * 1.05e-3 + 0.6e-3;
+  c.box = {{Vec3(lo, 0, 0), Vec3::UnitX(), Vec3::Zero(), {}},
+           {Vec3(hi, 0, 0), -Vec3::UnitX(), Vec3::Zero(), WallServo{0.5, 0.5, 0.05}},
+           {Vec3(0, lo, 0), Vec3::UnitY(), Vec3::Zero(), {}},
+           {Vec3(0, hi, 0), -Vec3::UnitY(), Vec3::Zero(), {}},
+           {Vec3(0, 0, lo), Vec3::UnitZ(), Vec3::Zero(), {}},
+           {Vec3(0, 0, top), -Vec3::UnitZ(), Vec3(0, 0, -0.05), {}}};
+  return c;
+}
+
 // Runs a two-body collision until the bodies separate; returns the contact duration.
 double collide(Simulation& sim, std::int64_t max_steps) {
   double start = -1.0, end = -1.0;
@@ -479,27 +506,7 @@ class TestDemContact : public QObject {
   }
 
   void identicalForOneTwoAndFourThreads() {
-    // 6144 spheres (above the parallel threshold, and more than one chunk of the chunked
-    // sums and list build) on a lattice, colliding at random in a box of six walls: one
-    // moving in, one servo-driven, so that every parallel loop (pairs, wall contacts,
-    // integration, servo, rebuild check, list build, energies) runs on 1, 2 and 4 threads.
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    ParticleSet ps;
-    for (int k = 0; k < 6144; ++k) {
-      ps.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 5e-5 * (k % 3), kDensity,
-             -1);  // no overlaps
-      ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 0.5;
-    }
-    const double lo = -0.6e-3, hi = 15 * 1.05e-3 + 0.6e-3;  // m, 0.1 mm from the largest
-    const double top = 23 * 1.05e-3 + 0.6e-3;
-    const std::vector<Wall> box = {
-        {Vec3(lo, 0, 0), Vec3::UnitX(), Vec3::Zero(), {}},
-        {Vec3(hi, 0, 0), -Vec3::UnitX(), Vec3::Zero(), WallServo{0.5, 0.5, 0.05}},
-        {Vec3(0, lo, 0), Vec3::UnitY(), Vec3::Zero(), {}},
-        {Vec3(0, hi, 0), -Vec3::UnitY(), Vec3::Zero(), {}},
-        {Vec3(0, 0, lo), Vec3::UnitZ(), Vec3::Zero(), {}},
-        {Vec3(0, 0, top), -Vec3::UnitZ(), Vec3(0, 0, -0.05), {}}};
+    const auto [ps, box] = collidingLattice();
     SimulationSettings s;
     s.dt = 2e-7;
     std::vector<ParticleSet> results;
@@ -527,7 +534,31 @@ class TestDemContact : public QObject {
     QVERIFY(walls[1] == walls[0] && walls[2] == walls[0]);
     QCOMPARE(energies[1], energies[0]);
     QCOMPARE(energies[2], energies[0]);
-    QVERIFY(walls[0][1].point.x() < hi);  // the servo drove its wall in
+    QVERIFY(walls[0][1].point.x() < box[1].point.x());  // the servo drove its wall in
+  }
+
+  void whenTheListsAreBuiltChangesNoSum() {
+    // A thicker skin builds the lists at other steps and holds more pairs that are apart
+    // (a resumed run, too, builds at other steps than one never stopped): the forces and
+    // their order in every sum must be the same, so the states are the same to the bit.
+    // 6,144 spheres squeezed on a lattice, each pressing on its six neighbours, so that
+    // most sums have more than two terms (two terms add alike in either order).
+    ParticleSet ps;
+    for (int k = 0; k < 6144; ++k)
+      ps.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 5.3e-4 + 2e-6 * (k % 5), kDensity, -1);
+    SimulationSettings s;
+    s.dt = 1e-8;
+    s.particle.kn = s.particle.kt = 2e5;
+    std::vector<ParticleSet> results;
+    for (double skin : {0.2, 1.0}) {  // 1.0 also lists the diagonal neighbours
+      s.skin_fraction = skin;
+      omp_set_num_threads(2);
+      Simulation sim(ps, {}, s);
+      QVERIFY(sim.particleContactCount() > 2 * ps.size());
+      QVERIFY(sim.step(300).ok);
+      results.push_back(sim.state());
+    }
+    QVERIFY(results[0] == results[1]);
   }
 
   void pairForcesConserveMomentumAcrossSegments() {
