@@ -364,79 +364,75 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
   const std::size_t n = p_.size();
   const double dt = settings_.dt;
   const ContactParameters& pp = settings_.particle;
-  // The pair loop runs over fixed segments of particles (segment_begin_), each adding its
-  // pairs' forces to both particles (Newton's third law) where both lie in the segment.
-  // A pair reaching into a later segment leaves its reaction in pair_result_ for the
-  // particle loop. The segments depend on the list alone, not on the thread count, so
-  // every sum is taken in the same order: the same bits for any number of threads
-  // (identicalForOneTwoAndFourThreads).
-  const bool keep = keep_pair_results;
-  const auto segments = static_cast<std::int64_t>(segment_begin_.size()) - 1;
-  // Segments go to threads as they come free: the results do not depend on which.
-#pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
-  for (std::int64_t seg = 0; seg < segments; ++seg) {
-    const std::size_t own_end = segment_begin_[static_cast<std::size_t>(seg) + 1];
-    for (std::size_t i = segment_begin_[static_cast<std::size_t>(seg)]; i < own_end; ++i) {
+  const auto m = static_cast<std::int64_t>(pairs_.size());
+  // On one thread the pair loop adds each pair's force to both particles at once
+  // (Newton's third law), which saves the particle loop's gather. The pairs are taken in
+  // list order, the order in which the gather visits a particle's pairs, so the sums are
+  // bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
+  const bool scatter = n <= kParallelFrom || omp_get_max_threads() == 1;
+  const bool keep = !scatter || keep_pair_results;
+  if (scatter) {
+    for (std::size_t i = 0; i < n; ++i) {
       force_[i] = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero());
       torque_[i].setZero();
     }
-    const std::size_t pairs_end = segment_pair_begin_[static_cast<std::size_t>(seg) + 1];
-    for (std::size_t kk = segment_pair_begin_[static_cast<std::size_t>(seg)]; kk < pairs_end;
-         ++kk) {
-      const auto i = static_cast<std::size_t>(pairs_[kk].i),
-                 j = static_cast<std::size_t>(pairs_[kk].j);
-      const Vec3 d = p_.position[i] - p_.position[j];
-      const double reach = p_.radius[i] + p_.radius[j];
-      const double distance2 = d.squaredNorm();
-      // Apart (no square root needed to tell), or centres coinciding (no normal).
-      const bool apart = !(distance2 < reach * reach) || distance2 <= 0.0;
-      const double distance = apart ? 0.0 : std::sqrt(distance2);
-      const double overlap = reach - distance;
-      if (apart || overlap <= 0.0) {
-        // A pair that did not touch at its last computation has its results and springs
-        // zero already (carried springs are marked, see deriveListArrays): most listed
-        // pairs stay apart, and rewriting them every step is memory traffic for nothing.
-        if (pair_overlap_[kk] != 0.0) {
-          shear_[kk].setZero();
-          rolling_[kk].setZero();
-          pair_result_[kk] = PairResult{};
-          if (Rolling) pair_rolling_moment_[kk].setZero();
-          pair_fn_[kk] = pair_overlap_[kk] = 0.0;
-        }
-        continue;
+  }
+#pragma omp parallel for schedule(static) if (n > kParallelFrom && !scatter)
+  for (std::int64_t k = 0; k < m; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const auto i = static_cast<std::size_t>(pairs_[kk].i),
+               j = static_cast<std::size_t>(pairs_[kk].j);
+    const Vec3 d = p_.position[i] - p_.position[j];
+    const double reach = p_.radius[i] + p_.radius[j];
+    const double distance2 = d.squaredNorm();
+    // Apart (no square root needed to tell), or centres coinciding (no normal).
+    const bool apart = !(distance2 < reach * reach) || distance2 <= 0.0;
+    const double distance = apart ? 0.0 : std::sqrt(distance2);
+    const double overlap = reach - distance;
+    if (apart || overlap <= 0.0) {
+      // A pair that did not touch at its last computation has its results and springs
+      // zero already (carried springs are marked, see deriveListArrays): most listed
+      // pairs stay apart, and rewriting them every step is memory traffic for nothing.
+      if (pair_overlap_[kk] != 0.0) {
+        shear_[kk].setZero();
+        rolling_[kk].setZero();
+        pair_result_[kk] = PairResult{};
+        if (Rolling) pair_rolling_moment_[kk].setZero();
+        pair_fn_[kk] = pair_overlap_[kk] = 0.0;
       }
-      const Vec3 normal = d / distance;  // from j to i
-      const Vec3 arm_i = -p_.radius[i] * normal, arm_j = p_.radius[j] * normal;
-      const Vec3 v_rel = (p_.velocity[i] + p_.angular_velocity[i].cross(arm_i)) -
-                         (p_.velocity[j] + p_.angular_velocity[j].cross(arm_j));
-      const double m_eff = pair_m_eff_[kk];
-      const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
-                                                              pair_gn_[kk], pp, dt, shear_[kk]);
-      PairResult result;
-      result.force = c.force;
-      Vec3 rolling_moment = Vec3::Zero();
-      if (Rolling && pp.beta > 0.0) {
-        const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
-        rolling_moment =
-            rollingMoment(normal, p_.angular_velocity[i] - p_.angular_velocity[j], r_eff, c.fn,
-                          pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
-      }
-      // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
-      // Without friction there is no tangential force: the lever stays zero, as set.
-      if constexpr (Friction) result.lever = normal.cross(c.force - c.fn * normal);
-      if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
-      pair_overlap_[kk] = overlap;
+      continue;
+    }
+    const Vec3 normal = d / distance;  // from j to i
+    const Vec3 arm_i = -p_.radius[i] * normal, arm_j = p_.radius[j] * normal;
+    const Vec3 v_rel = (p_.velocity[i] + p_.angular_velocity[i].cross(arm_i)) -
+                       (p_.velocity[j] + p_.angular_velocity[j].cross(arm_j));
+    const double m_eff = pair_m_eff_[kk];
+    const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
+                                                            pair_gn_[kk], pp, dt, shear_[kk]);
+    PairResult result;
+    result.force = c.force;
+    Vec3 rolling_moment = Vec3::Zero();
+    if (Rolling && pp.beta > 0.0) {
+      const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
+      rolling_moment = rollingMoment(normal, p_.angular_velocity[i] - p_.angular_velocity[j], r_eff,
+                                     c.fn, pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
+    }
+    // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
+    // Without friction there is no tangential force: the lever stays zero, as set.
+    if constexpr (Friction) result.lever = normal.cross(c.force - c.fn * normal);
+    if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
+    pair_overlap_[kk] = overlap;
+    if (keep) {
+      pair_result_[kk] = result;
+      pair_fn_[kk] = c.fn;
+    }
+    if (scatter) {
       force_[i] += result.force;
       if (Friction) torque_[i] -= p_.radius[i] * result.lever;
       if (Rolling) torque_[i] += rolling_moment;
-      const bool crossing = j >= own_end;
-      if (keep || crossing) pair_result_[kk] = result;
-      if (keep) pair_fn_[kk] = c.fn;
-      if (!crossing) {
-        force_[j] -= result.force;
-        if (Friction) torque_[j] -= p_.radius[j] * result.lever;
-        if (Rolling) torque_[j] -= rolling_moment;
-      }
+      force_[j] -= result.force;
+      if (Friction) torque_[j] -= p_.radius[j] * result.lever;
+      if (Rolling) torque_[j] -= rolling_moment;
     }
   }
   const ContactParameters& wp = settings_.wall;
@@ -444,20 +440,25 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    // Most particles have neither: their sums are complete already.
-    if (crossing_offset_[i] == crossing_offset_[i + 1] &&
-        wall_near_offset_[i] == wall_near_offset_[i + 1])
-      continue;
-    Vec3 f = force_[i];
-    Vec3 t = torque_[i];
-    // Fixed order: the segment's pairs (added above), the pairs from earlier segments as
-    // listed, then the walls.
-    for (std::int32_t e = crossing_offset_[i]; e < crossing_offset_[i + 1]; ++e) {
-      const auto k = static_cast<std::size_t>(crossing_pair_[static_cast<std::size_t>(e)]);
-      const PairResult& r = pair_result_[k];
-      f -= r.force;
-      if (Friction) t -= p_.radius[i] * r.lever;
-      if (Rolling) t -= pair_rolling_moment_[k];
+    Vec3 f = scatter   ? force_[i]
+             : Gravity ? Vec3(mass_[i] * settings_.gravity)
+                       : Vec3(Vec3::Zero());
+    Vec3 t = scatter ? torque_[i] : Vec3(Vec3::Zero());
+    // Fixed order: the pairs of i as listed (added above when scattering), then the walls.
+    for (std::int32_t e = scatter ? incidence_offset_[i + 1] : incidence_offset_[i];
+         e < incidence_offset_[i + 1]; ++e) {
+      const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
+      if (code >= 0) {
+        const PairResult& r = pair_result_[static_cast<std::size_t>(code)];
+        f += r.force;
+        if (Friction) t -= p_.radius[i] * r.lever;
+        if (Rolling) t += pair_rolling_moment_[static_cast<std::size_t>(code)];
+      } else {
+        const PairResult& r = pair_result_[static_cast<std::size_t>(~code)];
+        f -= r.force;
+        if (Friction) t -= p_.radius[i] * r.lever;
+        if (Rolling) t -= pair_rolling_moment_[static_cast<std::size_t>(~code)];
+      }
     }
     for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
       const auto slot = static_cast<std::size_t>(e);
@@ -496,28 +497,31 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
     torque_[i] = t;
   }
   // Wall totals: per chunk of particles (in internal order) then over the chunks in
-  // order, as the other chunked sums; only touching slots add. A few particles are near a
-  // wall, so this runs over their slots, serially.
+  // order, so the sums are the same for any thread count; only touching slots add.
+  const std::size_t chunks = chunkCount(n);
+  wall_partial_.assign(chunks * walls, WallTotals{});
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    WallTotals* totals = &wall_partial_[c * walls];
+    for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
+      for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
+        const auto slot = static_cast<std::size_t>(e);
+        const std::size_t w = wall_near_[slot];
+        if (!(wall_overlap_[slot] > 0.0)) continue;
+        totals[w].force -= wall_particle_force_[slot];
+        totals[w].normal += wall_fn_[slot];
+        ++totals[w].contacts;
+        totals[w].damping += wall_gn_[i] * mass_[i];
+      }
+    }
+  }
   std::fill(wall_force_.begin(), wall_force_.end(), Vec3::Zero());
   std::fill(wall_contacts_.begin(), wall_contacts_.end(), 0);
   std::fill(wall_damping_.begin(), wall_damping_.end(), 0.0);
   std::fill(wall_normal_sum_.begin(), wall_normal_sum_.end(), 0.0);
-  wall_partial_.resize(walls);
-  for (std::size_t c = 0, chunks = chunkCount(n); c < chunks; ++c) {
-    std::fill(wall_partial_.begin(), wall_partial_.end(), WallTotals{});
-    const auto first = static_cast<std::size_t>(wall_near_offset_[c * kChunk]);
-    const auto last = static_cast<std::size_t>(wall_near_offset_[std::min(n, (c + 1) * kChunk)]);
-    for (std::size_t slot = first; slot < last; ++slot) {
-      if (!(wall_overlap_[slot] > 0.0)) continue;
-      WallTotals& t = wall_partial_[wall_near_[slot]];
-      t.force -= wall_particle_force_[slot];
-      t.normal += wall_fn_[slot];
-      ++t.contacts;
-      const auto i = static_cast<std::size_t>(wall_owner_[slot]);
-      t.damping += wall_gn_[i] * mass_[i];
-    }
+  for (std::size_t c = 0; c < chunks; ++c) {
     for (std::size_t w = 0; w < walls; ++w) {
-      const WallTotals& t = wall_partial_[w];
+      const WallTotals& t = wall_partial_[c * walls + w];
       wall_force_[w] += t.force;
       wall_normal_sum_[w] += t.normal;
       wall_contacts_[w] += t.contacts;
@@ -684,13 +688,13 @@ std::size_t Simulation::memoryBytes() const {
                   bytesOf(p_.fabric) + bytesOf(p_.fixed);
   b += bytesOf(id_of_) + bytesOf(mass_) + bytesOf(inv_mass_) + bytesOf(inv_inertia_) +
        bytesOf(force_) + bytesOf(torque_) + bytesOf(wall_gn_) + bytesOf(built_at_) +
-       bytesOf(crossing_offset_) + bytesOf(segment_begin_) + bytesOf(segment_pair_begin_);
+       bytesOf(incidence_offset_);
   b += bytesOf(pairs_) + bytesOf(shear_) + bytesOf(rolling_) + bytesOf(pair_result_) +
        bytesOf(pair_rolling_moment_) + bytesOf(pair_fn_) + bytesOf(pair_overlap_) +
-       bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(crossing_pair_);
+       bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
   b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_overlap_) +
-       bytesOf(wall_particle_force_) + bytesOf(wall_owner_) + bytesOf(wall_near_offset_) +
-       bytesOf(wall_near_) + bytesOf(walls_built_at_);
+       bytesOf(wall_particle_force_) + bytesOf(wall_near_offset_) + bytesOf(wall_near_) +
+       bytesOf(walls_built_at_);
   b += bytesOf(walls_) + bytesOf(wall_force_) + bytesOf(wall_contacts_) + bytesOf(wall_damping_) +
        bytesOf(wall_force_before_);
   return b;

@@ -183,10 +183,10 @@ class Simulation {
   // given, from per-slot arrays of n * walls, slot i * walls + w: a checkpoint's).
   void buildWallList(double reach, const std::vector<Vec3>* slot_shear = nullptr,
                      const std::vector<Vec3>* slot_rolling = nullptr);
-  void deriveListArrays();  // per-pair masses, damping, segments and crossing lists from pairs_
+  void deriveListArrays();  // per-pair masses, damping and incidence lists from pairs_
   // keep_pair_results: whether pair_result_ and pair_fn_ must hold this computation's
-  // contacts afterwards. The pair loop adds the forces itself (but for the pairs that
-  // cross segments), so only the steps after which they may be read do, which spares
+  // contacts afterwards. The gather always needs them; on one thread, where the pair loop
+  // adds the forces itself, only the steps after which they may be read do, which spares
   // most of its stores.
   void computeForces(bool keep_pair_results = true);
   template <bool Friction, bool Damping, bool Rolling, bool Gravity>
@@ -213,7 +213,7 @@ class Simulation {
     double normal = 0.0, damping = 0.0;
     int contacts = 0;
   };
-  std::vector<WallTotals> wall_partial_;  // per wall, one chunk's share, reused every step
+  std::vector<WallTotals> wall_partial_;  // per chunk and wall, reused every step
 
   // Verlet list, its tangential histories and per-pair results.
   std::vector<Pair> pairs_;
@@ -228,13 +228,8 @@ class Simulation {
   std::vector<double> pair_fn_, pair_overlap_;
   std::vector<double> pair_m_eff_, pair_gn_;  // effective mass (kg) and normal damping (1/s)
   std::vector<double> wall_gn_;               // normal damping of each particle on a wall (1/s)
-  // The pair loop's segments: particles [segment_begin_[s], segment_begin_[s + 1]) and
-  // the pairs they come first in, from segment_pair_begin_[s]. Chosen from the particle
-  // count alone, so sums do not depend on the thread count or on when the list was built.
-  std::vector<std::size_t> segment_begin_, segment_pair_begin_;
-  // Per particle, the pairs from an earlier segment that it is the second member of
-  // (CSR, in list order): their reactions are added in the particle loop.
-  std::vector<std::int32_t> crossing_offset_, crossing_pair_;
+  // Per particle, the pairs it is in (CSR), for a fixed-order sum.
+  std::vector<std::int32_t> incidence_offset_, incidence_pair_;
   // Walls each particle may touch before the next list build (gap below the skin), in
   // wall order (CSR): most particles are far from every wall and skip the wall loop.
   std::vector<std::int32_t> wall_near_offset_;
@@ -243,7 +238,6 @@ class Simulation {
   // Wall contacts: one entry per listed (particle, wall), index e of wall_near_.
   std::vector<Vec3> wall_shear_, wall_rolling_;
   std::vector<double> wall_fn_, wall_overlap_;
-  std::vector<std::int32_t> wall_owner_;  // the slot's particle
   std::vector<Vec3> wall_particle_force_;
   std::vector<Vec3> built_at_;  // positions at the last list build
   double skin_ = 0.0;

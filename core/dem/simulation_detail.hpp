@@ -13,11 +13,6 @@ namespace soilfabric::dem::detail {
 // Below this many particles a parallel region costs more than it saves.
 inline constexpr std::size_t kParallelFrom = 2048;
 
-// The force loop's particle segments (Simulation::segment_begin_): at most kMaxSegments,
-// which is the most threads its pair loop keeps busy, of kSegmentParticles or more.
-inline constexpr std::size_t kMaxSegments = 16;
-inline constexpr std::size_t kSegmentParticles = 512;
-
 // Parallel loops that produce sums or lists work on fixed chunks of this many items, the
 // chunks' results combined in chunk order: the same bits for any thread count.
 inline constexpr std::size_t kChunk = 4096;

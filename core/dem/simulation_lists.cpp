@@ -11,9 +11,9 @@
 
 namespace soilfabric::dem {
 
-using detail::kMaxSegments;
+using detail::chunkCount;
+using detail::kChunk;
 using detail::kParallelFrom;
-using detail::kSegmentParticles;
 using detail::kSpringsCarried;
 
 // Neighbours in space become neighbours in memory: particles sorted by the cell (one
@@ -65,15 +65,13 @@ void Simulation::buildNeighbourList() {
     for (std::size_t i = 0; i < n; ++i)
       grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
     // Chunks of particles searched in parallel, each particle's partners sorted: the
-    // chunks hold increasing i, so their concatenation is the sorted list, whatever their
-    // size. Small ones share the work evenly between the threads.
-    constexpr std::size_t kSearchChunk = 512;
-    const std::size_t chunks = (n + kSearchChunk - 1) / kSearchChunk;
+    // chunks hold increasing i, so their concatenation is the sorted list.
+    const std::size_t chunks = chunkCount(n);
     std::vector<std::vector<Pair>> found(chunks);
 #pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
     for (std::size_t c = 0; c < chunks; ++c) {
       std::vector<Pair>& out = found[c];
-      for (std::size_t i = c * kSearchChunk, end = std::min(n, i + kSearchChunk); i < end; ++i) {
+      for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
         const Vec3& pi = p_.position[i];
         const auto id = static_cast<std::int32_t>(i);
         const std::size_t first = out.size();
@@ -120,7 +118,6 @@ void Simulation::buildWallList(double reach, const std::vector<Vec3>* slot_shear
   std::vector<std::uint8_t> near;
   std::vector<Vec3> shear, rolling, force;
   std::vector<double> fn, overlap;
-  std::vector<std::int32_t> owner;
   for (std::size_t i = 0; i < n; ++i) {
     // The particle's old entries, in wall order like the new ones: one merge.
     auto old = static_cast<std::size_t>(wall_near_offset_[i]);
@@ -141,7 +138,6 @@ void Simulation::buildWallList(double reach, const std::vector<Vec3>* slot_shear
         rolling.push_back(r);
         overlap.push_back(o);
         fn.push_back(had ? wall_fn_[old] : 0.0);
-        owner.push_back(static_cast<std::int32_t>(i));
         force.push_back(had ? wall_particle_force_[old] : Vec3::Zero());
       }
     }
@@ -153,7 +149,6 @@ void Simulation::buildWallList(double reach, const std::vector<Vec3>* slot_shear
   wall_rolling_ = std::move(rolling);
   wall_fn_ = std::move(fn);
   wall_overlap_ = std::move(overlap);
-  wall_owner_ = std::move(owner);
   wall_particle_force_ = std::move(force);
   walls_built_at_.resize(walls);
   for (std::size_t w = 0; w < walls; ++w) walls_built_at_[w] = walls_[w].point;
@@ -184,42 +179,20 @@ void Simulation::deriveListArrays() {
     pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
     pair_gn_[k] = damping(pair_m_eff_[k]);
   }
-  // Segments of equal particle counts, a power of two of them, each of at least
-  // kSegmentParticles: many enough that threads share them evenly (they take them as
-  // they come free), few enough that most pairs lie within one. They depend on n alone:
-  // which apart pairs a list holds, and so when it was built, changes no sum (a resumed
-  // run rebuilds at other steps than an uninterrupted one).
-  std::size_t segments = 1;
-  while (segments < kMaxSegments && 2 * segments * kSegmentParticles <= n) segments *= 2;
-  segment_begin_.resize(segments + 1);
-  segment_pair_begin_.resize(segments + 1);
-  for (std::size_t s = 0; s <= segments; ++s) {
-    segment_begin_[s] = s * n / segments;
-    // The first pair whose first particle is in segment s (pairs_ is sorted by i).
-    segment_pair_begin_[s] =
-        static_cast<std::size_t>(std::lower_bound(pairs_.begin(), pairs_.end(), segment_begin_[s],
-                                                  [](const Pair& p, std::size_t i) {
-                                                    return static_cast<std::size_t>(p.i) < i;
-                                                  }) -
-                                 pairs_.begin());
+  // Incidence lists: pair k appears for i as k and for j as ~k (bitwise not).
+  incidence_offset_.assign(n + 1, 0);
+  for (const Pair& pr : pairs_) {
+    ++incidence_offset_[static_cast<std::size_t>(pr.i) + 1];
+    ++incidence_offset_[static_cast<std::size_t>(pr.j) + 1];
   }
-  // Crossing pairs, listed under their second particle in list order.
-  crossing_offset_.assign(n + 1, 0);
-  for (std::size_t s = 0; s < segments; ++s) {
-    for (std::size_t k = segment_pair_begin_[s]; k < segment_pair_begin_[s + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(pairs_[k].j);
-      if (j >= segment_begin_[s + 1]) ++crossing_offset_[j + 1];
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) crossing_offset_[i + 1] += crossing_offset_[i];
-  crossing_pair_.assign(static_cast<std::size_t>(crossing_offset_[n]), 0);
-  std::vector<std::int32_t> fill(crossing_offset_.begin(), crossing_offset_.end() - 1);
-  for (std::size_t s = 0; s < segments; ++s) {
-    for (std::size_t k = segment_pair_begin_[s]; k < segment_pair_begin_[s + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(pairs_[k].j);
-      if (j >= segment_begin_[s + 1])
-        crossing_pair_[static_cast<std::size_t>(fill[j]++)] = static_cast<std::int32_t>(k);
-    }
+  for (std::size_t i = 0; i < n; ++i) incidence_offset_[i + 1] += incidence_offset_[i];
+  incidence_pair_.assign(2 * m, 0);
+  std::vector<std::int32_t> fill(incidence_offset_.begin(), incidence_offset_.end() - 1);
+  for (std::size_t k = 0; k < m; ++k) {
+    incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].i)]++)] =
+        static_cast<std::int32_t>(k);
+    incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].j)]++)] =
+        ~static_cast<std::int32_t>(k);
   }
 }
 

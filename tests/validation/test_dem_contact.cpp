@@ -27,8 +27,8 @@ ParticleSet spheres(const std::vector<std::pair<Vec3, double>>& centres_radii) {
   return ps;
 }
 
-// 6,144 spheres (above the parallel threshold, in four segments of the force loop and
-// more than one chunk of the chunked sums and list build) on a lattice, moving at random
+// 6,144 spheres (above the parallel threshold, and more than one chunk of the chunked
+// sums and list build) on a lattice, moving at random
 // in a box of six walls, one moving in, one servo-driven: every parallel loop runs.
 struct CollidingLattice {
   ParticleSet particles;
@@ -540,7 +540,8 @@ class TestDemContact : public QObject {
   void whenTheListsAreBuiltChangesNoSum() {
     // A thicker skin builds the lists at other steps and holds more pairs that are apart
     // (a resumed run, too, builds at other steps than one never stopped): the forces and
-    // their order in every sum must be the same, so the states are the same to the bit.
+    // their order in every sum (list order) must be the same, so the states are the same
+    // to the bit.
     // 6,144 spheres squeezed on a lattice, each pressing on its six neighbours, so that
     // most sums have more than two terms (two terms add alike in either order).
     ParticleSet ps;
@@ -561,11 +562,11 @@ class TestDemContact : public QObject {
     QVERIFY(results[0] == results[1]);
   }
 
-  void pairForcesConserveMomentumAcrossSegments() {
-    // Enough spheres for the force loop's particle segments (a pair reaching into a later
-    // segment hands its reaction to the particle loop): with no walls and no gravity,
-    // every contact force has its reaction, so the total momentum stays what it was,
-    // through damped, sliding and rolling collisions, on one thread and on two.
+  void pairForcesConserveMomentum() {
+    // Above the parallel threshold: with no walls and no gravity every contact force has
+    // its reaction, so the total momentum stays what it was, through damped, sliding and
+    // rolling collisions, on one thread (the pair loop adds both sides) and on two (the
+    // particle loop gathers them).
     std::mt19937_64 rng(13);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     ParticleSet ps;
