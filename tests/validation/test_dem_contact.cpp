@@ -28,20 +28,20 @@ ParticleSet spheres(const std::vector<std::pair<Vec3, double>>& centres_radii) {
 }
 
 // 6,144 spheres (above the parallel threshold, and more than one chunk of the chunked
-// sums and list build) on a lattice, moving at random
-// in a box of six walls, one moving in, one servo-driven: every parallel loop runs.
+// sums and list build) on a lattice, moving at random up to `speed` (m/s) per axis, in a
+// box of six walls, one moving in, one servo-driven: every parallel loop runs.
 struct CollidingLattice {
   ParticleSet particles;
   std::vector<Wall> box;
 };
-CollidingLattice collidingLattice() {
-  std::mt19937_64 rng(11);
+CollidingLattice collidingLattice(std::uint64_t seed = 11, double speed = 0.5) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   CollidingLattice c;
   for (int k = 0; k < 6144; ++k) {
     c.particles.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 5e-5 * (k % 3), kDensity,
                     -1);  // no overlaps
-    c.particles.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 0.5;
+    c.particles.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * speed;
   }
   const double lo = -0.6e-3, hi = 15 * 1.05e-3 + 0.6e-3;  // m, 0.1 mm from the largest
   const double top = 23 * 1.05e-3 + 0.6e-3;
@@ -538,10 +538,10 @@ class TestDemContact : public QObject {
   }
 
   void whenTheListsAreBuiltChangesNoSum() {
-    // A thicker skin builds the lists at other steps and holds more pairs that are apart
-    // (a resumed run, too, builds at other steps than one never stopped): the forces and
+    // A thicker skin lists more pairs that are apart, as a list built at another step
+    // does (a resumed run builds at other steps than one never stopped): the forces and
     // their order in every sum (list order) must be the same, so the states are the same
-    // to the bit.
+    // to the bit. (These 300 steps need no rebuild after the first.)
     // 6,144 spheres squeezed on a lattice, each pressing on its six neighbours, so that
     // most sums have more than two terms (two terms add alike in either order).
     ParticleSet ps;
@@ -567,13 +567,7 @@ class TestDemContact : public QObject {
     // its reaction, so the total momentum stays what it was, through damped, sliding and
     // rolling collisions, on one thread (the pair loop adds both sides) and on two (the
     // particle loop gathers them).
-    std::mt19937_64 rng(13);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    ParticleSet ps;
-    for (int k = 0; k < 6144; ++k) {
-      ps.add(Vec3(k % 16, k / 16 % 16, k / 256) * 1.05e-3, 4e-4 + 5e-5 * (k % 3), kDensity, -1);
-      ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 2.0;
-    }
+    const ParticleSet ps = collidingLattice(13, 2.0).particles;  // without its walls
     SimulationSettings s;
     s.dt = 2e-7;
     s.particle.kn = s.particle.kt = 2e5;  // N/m: contacts of some 25 steps, many at a time
