@@ -72,6 +72,10 @@ soilfabric_add_qtest(test_lammps_round_trip SOURCES app/test_lammps_round_trip.c
   LIBS soilfabric_core LABELS validation)
 add_dependencies(test_lammps_round_trip soilfabric-cli)
 set_tests_properties(test_lammps_round_trip PROPERTIES SKIP_RETURN_CODE 77)
+# The engine against LAMMPS step for step on small collision scenes (lmp, as above).
+soilfabric_add_qtest(test_lammps_peer SOURCES validation/test_lammps_peer.cpp
+  LIBS soilfabric_core LABELS validation)
+set_tests_properties(test_lammps_peer PROPERTIES SKIP_RETURN_CODE 77)
 # The Xdmf 3 library (libxdmf-dev), its serial build (the HDF5 core links): the XDMF reader
 # the .xdmf companions are opened with. Debian's VTK 9.1 has no XDMF module.
 find_path(XDMF_INCLUDE_DIR XdmfReader.hpp)
