@@ -241,6 +241,7 @@ void Simulation::setUpParticles() {
   wall_normal_sum_.assign(walls_.size(), 0.0);
   wall_near_offset_.assign(n + 1, 0);  // no wall entries until the first list build
   wall_near_.clear();
+  wall_owner_.clear();
 }
 
 void Simulation::setWallVelocity(std::size_t w, const Vec3& v) {
@@ -497,22 +498,24 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
     torque_[i] = t;
   }
   // Wall totals: per chunk of particles (in internal order) then over the chunks in
-  // order, so the sums are the same for any thread count; only touching slots add.
+  // order, so the sums are the same for any thread count; only touching slots add. A
+  // chunk's slots are one run of the wall list (it is in particle order), so only the
+  // listed slots are visited, not every particle.
   const std::size_t chunks = chunkCount(n);
   wall_partial_.assign(chunks * walls, WallTotals{});
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::size_t c = 0; c < chunks; ++c) {
     WallTotals* totals = &wall_partial_[c * walls];
-    for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
-      for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
-        const auto slot = static_cast<std::size_t>(e);
-        const std::size_t w = wall_near_[slot];
-        if (!(wall_overlap_[slot] > 0.0)) continue;
-        totals[w].force -= wall_particle_force_[slot];
-        totals[w].normal += wall_fn_[slot];
-        ++totals[w].contacts;
-        totals[w].damping += wall_gn_[i] * mass_[i];
-      }
+    const auto first = static_cast<std::size_t>(wall_near_offset_[c * kChunk]);
+    const auto end = static_cast<std::size_t>(wall_near_offset_[std::min(n, (c + 1) * kChunk)]);
+    for (std::size_t slot = first; slot < end; ++slot) {
+      if (!(wall_overlap_[slot] > 0.0)) continue;
+      const std::size_t w = wall_near_[slot];
+      const auto i = static_cast<std::size_t>(wall_owner_[slot]);
+      totals[w].force -= wall_particle_force_[slot];
+      totals[w].normal += wall_fn_[slot];
+      ++totals[w].contacts;
+      totals[w].damping += wall_gn_[i] * mass_[i];
     }
   }
   std::fill(wall_force_.begin(), wall_force_.end(), Vec3::Zero());
@@ -694,7 +697,7 @@ std::size_t Simulation::memoryBytes() const {
        bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
   b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_overlap_) +
        bytesOf(wall_particle_force_) + bytesOf(wall_near_offset_) + bytesOf(wall_near_) +
-       bytesOf(walls_built_at_);
+       bytesOf(wall_owner_) + bytesOf(walls_built_at_);
   b += bytesOf(walls_) + bytesOf(wall_force_) + bytesOf(wall_contacts_) + bytesOf(wall_damping_) +
        bytesOf(wall_force_before_);
   return b;

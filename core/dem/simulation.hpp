@@ -234,7 +234,8 @@ class Simulation {
   // wall order (CSR): most particles are far from every wall and skip the wall loop.
   std::vector<std::int32_t> wall_near_offset_;
   std::vector<std::uint8_t> wall_near_;
-  std::vector<Vec3> walls_built_at_;  // wall points at the last list build (m)
+  std::vector<std::int32_t> wall_owner_;  // the particle of each entry of wall_near_
+  std::vector<Vec3> walls_built_at_;      // wall points at the last list build (m)
   // Wall contacts: one entry per listed (particle, wall), index e of wall_near_.
   std::vector<Vec3> wall_shear_, wall_rolling_;
   std::vector<double> wall_fn_, wall_overlap_;

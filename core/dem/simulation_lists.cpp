@@ -11,8 +11,6 @@
 
 namespace soilfabric::dem {
 
-using detail::chunkCount;
-using detail::kChunk;
 using detail::kParallelFrom;
 using detail::kSpringsCarried;
 
@@ -65,13 +63,16 @@ void Simulation::buildNeighbourList() {
     for (std::size_t i = 0; i < n; ++i)
       grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
     // Chunks of particles searched in parallel, each particle's partners sorted: the
-    // chunks hold increasing i, so their concatenation is the sorted list.
-    const std::size_t chunks = chunkCount(n);
+    // chunks hold increasing i, so their concatenation is the sorted list whatever their
+    // size. Small ones share the search evenly between threads (4,096 particles a chunk
+    // gave 10,000 grains three chunks, split 2:1 between two threads).
+    constexpr std::size_t kSearchChunk = 512;
+    const std::size_t chunks = (n + kSearchChunk - 1) / kSearchChunk;
     std::vector<std::vector<Pair>> found(chunks);
 #pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
     for (std::size_t c = 0; c < chunks; ++c) {
       std::vector<Pair>& out = found[c];
-      for (std::size_t i = c * kChunk, end = std::min(n, i + kChunk); i < end; ++i) {
+      for (std::size_t i = c * kSearchChunk, end = std::min(n, i + kSearchChunk); i < end; ++i) {
         const Vec3& pi = p_.position[i];
         const auto id = static_cast<std::int32_t>(i);
         const std::size_t first = out.size();
@@ -118,6 +119,7 @@ void Simulation::buildWallList(double reach, const std::vector<Vec3>* slot_shear
   std::vector<std::uint8_t> near;
   std::vector<Vec3> shear, rolling, force;
   std::vector<double> fn, overlap;
+  std::vector<std::int32_t> owner;
   for (std::size_t i = 0; i < n; ++i) {
     // The particle's old entries, in wall order like the new ones: one merge.
     auto old = static_cast<std::size_t>(wall_near_offset_[i]);
@@ -139,12 +141,14 @@ void Simulation::buildWallList(double reach, const std::vector<Vec3>* slot_shear
         overlap.push_back(o);
         fn.push_back(had ? wall_fn_[old] : 0.0);
         force.push_back(had ? wall_particle_force_[old] : Vec3::Zero());
+        owner.push_back(static_cast<std::int32_t>(i));
       }
     }
     offset[i + 1] = static_cast<std::int32_t>(near.size());
   }
   wall_near_offset_ = std::move(offset);
   wall_near_ = std::move(near);
+  wall_owner_ = std::move(owner);
   wall_shear_ = std::move(shear);
   wall_rolling_ = std::move(rolling);
   wall_fn_ = std::move(fn);
