@@ -323,6 +323,10 @@ void GsdEditor::recompute() {
                          QString::fromStdString(v.quantity).toHtmlEscaped())
                     .arg(v.value, 0, 'g', 4);
   }
+  for (const std::string& w : r.warnings) {
+    verdicts += QString("<span style='color:#a06000'>%1</span><br>")
+                    .arg(tr("Warning: %1").arg(QString::fromStdString(w).toHtmlEscaped()));
+  }
   criteria_->setText(verdicts);
   intervals_->setRowCount(static_cast<int>(r.list.intervals.size()));
   for (int row = 0; row < intervals_->rowCount(); ++row) {

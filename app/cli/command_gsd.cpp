@@ -45,6 +45,8 @@ int runGsdCommand(const Args& args) {
   } else {
     printTable(loaded, report);
   }
+  for (const std::string& warning : report.warnings)
+    std::fprintf(stderr, "gsd: warning: %s\n", warning.c_str());
   return 0;
 }
 

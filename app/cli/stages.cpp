@@ -37,6 +37,9 @@ PackedSpecimen packScene(const LoadedScene& loaded) {
   for (const std::string& reason : out.report.unplaced_reasons) {
     std::fprintf(stderr, "pack: %s\n", reason.c_str());
   }
+  for (const std::string& warning : out.gsd.warnings) {
+    std::fprintf(stderr, "gsd: warning: %s\n", warning.c_str());
+  }
   for (const std::string& warning : out.report.warnings) {
     std::fprintf(stderr, "pack: warning: %s\n", warning.c_str());
   }

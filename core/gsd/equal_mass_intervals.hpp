@@ -2,6 +2,7 @@
 /// \file
 /// Splitting a grading curve into intervals of equal mass fraction.
 
+#include <string>
 #include <vector>
 
 #include "gsd/grading_curve.hpp"
@@ -20,6 +21,14 @@ struct SizeInterval {
 /// Splits `curve` into `count` intervals of equal mass fraction (1/count each), coarsest
 /// first. Interval i spans percent passing [100 (1 - (i+1)/count), 100 (1 - i/count)].
 /// Throws InputError naming "gsd.intervals" if `count` is not in 1..1000.
+/// A gap of the curve (a flat stretch) that lies at an interval's boundary belongs to
+/// neither neighbour: the coarser interval starts at the gap's coarse end.
 std::vector<SizeInterval> splitEqualMass(const GradingCurve& curve, int count);
+
+/// One sentence for each interval that spans a whole gap of `curve` (its grains get a
+/// representative diameter that may lie in the gap), naming the interval, the gap and
+/// the remedy; empty when every gap falls on an interval boundary.
+std::vector<std::string> gapWarnings(const GradingCurve& curve,
+                                     const std::vector<SizeInterval>& intervals);
 
 }  // namespace soilfabric

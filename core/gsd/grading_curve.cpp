@@ -91,6 +91,31 @@ double GradingCurve::diameterAt(double percent) const {
   return points_.back().diameter;
 }
 
+double GradingCurve::coarsestDiameterAt(double percent) const {
+  for (const Gap& g : gaps()) {
+    if (g.percent == percent) return g.d_hi;
+  }
+  return diameterAt(percent);
+}
+
+std::vector<GradingCurve::Gap> GradingCurve::gaps() const {
+  std::vector<Gap> out;
+  for (std::size_t i = 1; i < points_.size(); ++i) {
+    const GradingPoint& a = points_[i - 1];
+    const GradingPoint& b = points_[i];
+    if (a.percent_passing != b.percent_passing || !(a.percent_passing > 0.0) ||
+        !(a.percent_passing < 100.0))
+      continue;
+    // Consecutive flat segments make one gap.
+    if (!out.empty() && out.back().d_hi == a.diameter && out.back().percent == a.percent_passing) {
+      out.back().d_hi = b.diameter;
+    } else {
+      out.push_back({a.diameter, b.diameter, a.percent_passing});
+    }
+  }
+  return out;
+}
+
 GradingClass GradingCurve::gradingClass() const {
   // A curve built for Cu = 3 exactly must not fall to NG through rounding in D60/D10.
   constexpr double kBoundary = 3.0 * (1.0 - 1e-9);

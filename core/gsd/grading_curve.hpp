@@ -46,6 +46,19 @@ class GradingCurve {
   /// point's percentage, returns the smallest diameter.
   double diameterAt(double percent) const;
 
+  /// The coarsest diameter (m) at which `percent` passes: the coarse end of a gap at
+  /// that level (its grains start there), else diameterAt(percent).
+  double coarsestDiameterAt(double percent) const;
+
+  /// A flat stretch strictly between 0 and 100 % passing: no grains between d_lo and
+  /// d_hi (m).
+  struct Gap {
+    double d_lo = 0.0, d_hi = 0.0;  ///< Ends of the stretch (m).
+    double percent = 0.0;           ///< Percent passing along it (%).
+  };
+  /// The curve's gaps, finest first.
+  std::vector<Gap> gaps() const;
+
   /// D10, D30, D60 (m): diameters at 10, 30 and 60 % passing.
   double d10() const { return diameterAt(10.0); }
   double d30() const { return diameterAt(30.0); }

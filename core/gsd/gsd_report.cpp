@@ -1,15 +1,20 @@
 #include "gsd/gsd_report.hpp"
 
+#include "gsd/equal_mass_intervals.hpp"
+
 namespace soilfabric {
 
 GsdReport makeGsdReport(GradingCurve curve, ParticleList list) {
-  GsdReport r{std::move(curve), 0, 0, 0, 0, 0, GradingClass::NarrowGraded, std::move(list)};
+  GsdReport r{std::move(curve), 0, 0, 0, 0, 0, GradingClass::NarrowGraded, std::move(list), {}};
   r.d10 = r.curve.d10();
   r.d30 = r.curve.d30();
   r.d60 = r.curve.d60();
   r.cu = r.curve.uniformity();
   r.cc = r.curve.curvature();
   r.grading_class = r.curve.gradingClass();
+  std::vector<SizeInterval> intervals;
+  for (const IntervalCount& c : r.list.intervals) intervals.push_back(c.interval);
+  r.warnings = gapWarnings(r.curve, intervals);
   return r;
 }
 

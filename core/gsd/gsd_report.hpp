@@ -3,6 +3,9 @@
 /// The first stage of the method in one call: grading curve, its characteristic sizes,
 /// the equal-mass intervals and the particle list of the specimen.
 
+#include <string>
+#include <vector>
+
 #include "gsd/grading_curve.hpp"
 #include "gsd/particle_list.hpp"
 #include "scene/scene.hpp"
@@ -17,6 +20,8 @@ struct GsdReport {
   double cc = 0;                     ///< Coefficient of curvature D30^2/(D10 D60) (-).
   GradingClass grading_class = GradingClass::NarrowGraded;
   ParticleList list;
+  /// Intervals spanning a gap of the curve, one sentence each (gapWarnings).
+  std::vector<std::string> warnings;
 };
 
 /// Runs stage 1 for `gsd` in `specimen`. Throws InputError on invalid input.

@@ -25,7 +25,8 @@ nlohmann::json gsdReportToJson(const GsdReport& r) {
           {"solid_mass", r.list.solid_mass},
           {"realised_mass", r.list.realised_mass},
           {"unrealised_mass", r.list.unrealised_mass},
-          {"intervals", intervals}};
+          {"intervals", intervals},
+          {"warnings", r.warnings}};
 }
 
 }  // namespace soilfabric

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "gsd/equal_mass_intervals.hpp"
 #include "gsd/grading_curve.hpp"
 
 using namespace soilfabric;
@@ -46,6 +47,59 @@ class TestGradingCurve : public QObject {
     QCOMPARE(c.percentPassing(1.5e-3), 40.0);
     QVERIFY(std::abs(c.diameterAt(40.0) - 1e-3) < 1e-15);
     QVERIFY(c.diameterAt(40.0001) > 2e-3);
+  }
+
+  void gapsAreTheFlatStretchesBetweenZeroAndHundred() {
+    // Flat at 0 % (no grains yet) and at 100 % (no grains left) are no gaps; two flat
+    // segments in a row are one gap.
+    const GradingCurve c({{0.2e-3, 0},
+                          {0.3e-3, 0},
+                          {0.5e-3, 20},
+                          {0.8e-3, 20},
+                          {1e-3, 20},
+                          {2e-3, 60},
+                          {3e-3, 60},
+                          {4e-3, 100},
+                          {5e-3, 100}});
+    const auto gaps = c.gaps();
+    QCOMPARE(gaps.size(), std::size_t{2});
+    QCOMPARE(gaps[0].d_lo, 0.5e-3);
+    QCOMPARE(gaps[0].d_hi, 1e-3);
+    QCOMPARE(gaps[0].percent, 20.0);
+    QCOMPARE(gaps[1].d_lo, 2e-3);
+    QCOMPARE(gaps[1].d_hi, 3e-3);
+    QCOMPARE(c.coarsestDiameterAt(20.0), 1e-3);  // the grains above the gap start here
+    QCOMPARE(c.diameterAt(20.0), 0.5e-3);        // the ones below end here
+    QCOMPARE(c.coarsestDiameterAt(40.0), c.diameterAt(40.0));
+  }
+
+  void gapOnAnIntervalBoundaryBelongsToNeitherNeighbour() {
+    // Gap-graded: nothing between 0.4 and 2 mm, at 25 % passing, a boundary of 20
+    // intervals (and, within rounding, at 30 % for 10: 100 (1 - 7/10) is 30.000000000000004).
+    for (const auto& [level, count] : {std::pair{25.0, 20}, std::pair{30.0, 10}}) {
+      const GradingCurve c({{0.3e-3, 0}, {0.4e-3, level}, {2e-3, level}, {3e-3, 100}});
+      const std::vector<SizeInterval> intervals = splitEqualMass(c, count);
+      for (const SizeInterval& s : intervals) {
+        // Every representative size is one the soil has: none falls in the gap.
+        QVERIFY2(!(s.d > 0.4e-3 && s.d < 2e-3), qPrintable(QString::number(s.d)));
+        QVERIFY(s.d_begin >= 2e-3 || s.d_end <= 0.4e-3);
+      }
+      QVERIFY(gapWarnings(c, intervals).empty());
+    }
+  }
+
+  void gapInsideAnIntervalIsReported() {
+    // The gap at 27 % lies inside the interval of 25-30 % passing (index 14 of 20): its
+    // mass sits on both sides of the gap, and its grains get a size in between.
+    const GradingCurve c({{0.3e-3, 0}, {0.4e-3, 27}, {2e-3, 27}, {3e-3, 100}});
+    const std::vector<SizeInterval> intervals = splitEqualMass(c, 20);
+    const std::vector<std::string> warnings = gapWarnings(c, intervals);
+    QCOMPARE(warnings.size(), std::size_t{1});
+    QVERIFY2(warnings[0].find("interval 14 ") == 0, warnings[0].c_str());
+    QVERIFY(warnings[0].find("27 %") != std::string::npos);
+    QVERIFY(warnings[0].find("gsd.intervals") != std::string::npos);
+    // With 100 intervals 27 % is a boundary: no warning.
+    QVERIFY(gapWarnings(c, splitEqualMass(c, 100)).empty());
   }
 
   void firstPointAbovePercentZeroHoldsTheFines() {
