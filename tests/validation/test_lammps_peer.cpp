@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -37,12 +38,17 @@ struct PeerState {
   Vec3 position, velocity, angular_velocity;
 };
 
-// The LAMMPS plane walls for SoilFabric's axis-aligned plane walls: "xplane lo NULL" for
-// a wall facing +x, and so on.
+// The LAMMPS walls for SoilFabric's axis-aligned plane walls ("xplane lo NULL" for a wall
+// facing +x, and so on) and for a cylinder about the z axis ("zcylinder R").
 std::string wallFixes(const std::vector<Wall>& walls, const std::string& law) {
   std::string s;
   static const char* axes[] = {"xplane", "yplane", "zplane"};
   for (std::size_t w = 0; w < walls.size(); ++w) {
+    if (walls[w].cylinder()) {
+      s += "fix wall" + std::to_string(w) + " all wall/gran " + law + " zcylinder " +
+           formatRoundTrip(walls[w].radius) + "\n";
+      continue;
+    }
     int axis = 0;
     for (int a = 0; a < 3; ++a) {
       if (std::abs(walls[w].normal[a]) == 1.0) axis = a;
@@ -255,6 +261,46 @@ class TestLammpsPeer : public QObject {
                   d.position, d.velocity, d.angular_velocity);
       QVERIFY(d.position < 1e-6 && d.velocity < 1e-6 && d.angular_velocity < 1e-6);
     }
+  }
+
+  void spinningSpheresInACylinder() {
+    // Twelve spheres thrown at the curved wall of a cylinder (axis z through the origin)
+    // and at each other, spinning, between a base and a lid: the curved wall's normal
+    // turns with the sphere's position, so its springs turn as the pairs' do. Measured
+    // 46 collisions and 1e-6 of v apart; with LAMMPS's projection, 5e-13 (2026-12-21).
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double r = 1e-3, kn = 1e3, v = 0.5, radius = 4 * r, h = 3 * r;
+    ParticleSet ps;
+    for (int k = 0; k < 12; ++k) {
+      // Two rings of six, moving outwards and at random.
+      const double angle = 2.0 * std::numbers::pi * (k % 6) / 6.0 + (k < 6 ? 0.0 : 0.5);
+      const Vec3 out(std::cos(angle), std::sin(angle), 0.0);
+      ps.add(2.6 * r * out + Vec3(0, 0, k < 6 ? -1.2 * r : 1.2 * r), r * (0.6 + 0.1 * (k % 4)),
+             kDensity, -1);
+      ps.velocity.back() = 0.6 * v * out + Vec3(u(rng), u(rng), u(rng)) * (0.4 * v);
+      ps.angular_velocity.back() = Vec3(u(rng), u(rng), u(rng)) * (v / r);
+    }
+    const std::vector<Wall> cell = {{Vec3::Zero(), Vec3::UnitZ(), Vec3::Zero(), {}, radius},
+                                    {Vec3(0, 0, -h), Vec3::UnitZ(), Vec3::Zero(), {}},
+                                    {Vec3(0, 0, h), -Vec3::UnitZ(), Vec3::Zero(), {}}};
+    SimulationSettings s;
+    s.particle = frictionalLaw(kn, true);
+    s.wall = s.particle;
+    s.dt = std::sqrt(mass(0.6 * r) / kn) / 50.0;
+    Simulation sim(ps, cell, s);
+    const std::int64_t steps = 20000;
+    const ContactHistory c = runRecording(sim, steps, s.particle.mu);
+    QTemporaryDir tmp;
+    const auto theirs = runLammps(tmp.path(), ps, cell, s, steps, Vec3::Constant(-2 * radius),
+                                  Vec3::Constant(2 * radius));
+    QVERIFY(!theirs.empty());
+    const Difference d = compare(sim.state(), theirs, r, v);
+    std::printf("cylinder, %d collisions: apart by %.3g r, %.3g v, spin %.3g v/r\n", c.collisions,
+                d.position, d.velocity, d.angular_velocity);
+    QVERIFY(c.collisions >= 20);
+    QVERIFY(c.sliding > 0 && c.sticking > 0);
+    QVERIFY(d.position < 1e-5 && d.velocity < 1e-5 && d.angular_velocity < 1e-5);
   }
 
   void frictionalGasInABox() {
