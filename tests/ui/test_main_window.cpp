@@ -123,6 +123,25 @@ class TestMainWindow : public QObject {
     keepScreenshot(w, "gui_invalid_grading.png");
   }
 
+  void gapInsideAnIntervalIsShownAsAWarning() {
+    MainWindow w;
+    w.show();
+    QTableWidget* points = w.gsdEditor()->pointTable();
+    auto* criteria = w.findChild<QLabel*>("gsdCriteria");
+    QVERIFY(criteria != nullptr);
+    QVERIFY(!criteria->text().contains("Warning"));
+    // No grains between 1 and 2 mm, at 32 % passing: inside the interval of 30-35 %.
+    points->item(1, 1)->setText("32");
+    points->item(2, 1)->setText("32");
+    QVERIFY(w.gsdEditor()->gsd().has_value());  // a gap is a valid curve
+    QVERIFY2(criteria->text().contains("Warning") && criteria->text().contains("32 %"),
+             qPrintable(criteria->text()));
+    // At 30 %, an interval boundary, the gap belongs to neither neighbour: no warning.
+    points->item(1, 1)->setText("30");
+    points->item(2, 1)->setText("30");
+    QVERIFY2(!criteria->text().contains("Warning"), qPrintable(criteria->text()));
+  }
+
   void badParameterIsRefusedWithItsName() {
     MainWindow w;
     ui::ScenePanel* panel = w.scenePanel();
