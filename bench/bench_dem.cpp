@@ -69,14 +69,8 @@ void writeLammpsBench(const std::string& dir, const ParticleSet& p, const Contai
   writeTextFileAtomically(dir + "/bench.data",
                           lammpsDataFile(p, lo - margin, hi + margin, types, std::nullopt));
   const auto law = [](const dem::ContactParameters& c) { return lammpsHookeLaw(c, c.gn); };
-  std::string d =
-      "# bench_dem's scene for LAMMPS (SI): run with lmp -in in.bench\n"
-      "units si\natom_style sphere\nboundary f f f\ncomm_modify vel yes\n"
-      "read_data bench.data\n";
-  d +=
-      "neighbor " + num(s.skin_fraction * r_min) + " bin\nneigh_modify delay 0 every 1 check yes\n";
-  d += "pair_style gran/" + law(s.particle) + (s.particle.tension ? "" : " limit_damping") +
-       "\npair_coeff * *\ntimestep " + num(s.dt) + "\n";
+  std::string d = "# bench_dem's scene for LAMMPS (SI): run with lmp -in in.bench\n" +
+                  lammpsRunHead("bench.data", s.skin_fraction * r_min, s.particle, s.dt);
   d += "fix walls_x all wall/gran " + law(s.wall) + " xplane " + num(lo.x()) + " " + num(hi.x()) +
        "\n";
   d += "fix walls_y all wall/gran " + law(s.wall) + " yplane " + num(lo.y()) + " " + num(hi.y()) +

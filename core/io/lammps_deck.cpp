@@ -116,8 +116,7 @@ std::string deckFile(const DeckInputs& in) {
   d += "timestep " + num(in.dt) + "\n\n";
 
   d += "# Contact law (method.md section 3): Kn, Kt (N/m), Gn, Gt (1/s, times m_eff), mu.\n";
-  d += "pair_style gran/" + lammpsHookeLaw(pc, in.gn_particle) +
-       (pc.tension ? "" : " limit_damping") + "\npair_coeff * *\n";
+  d += lammpsPairStyle(pc, in.gn_particle);
   const std::string wall_law = lammpsHookeLaw(wc, in.gn_wall);
   for (const WallFix& w : kWallFixes) {
     if (w.axis == 2 && w.upper) continue;  // the piston is a moving region, below
@@ -278,6 +277,18 @@ std::string deckFile(const DeckInputs& in) {
 std::string lammpsHookeLaw(const dem::ContactParameters& c, double gn) {
   return "hooke/history " + num(c.kn) + " " + num(c.kt) + " " + num(gn) + " " + num(c.gt) + " " +
          num(c.mu) + " 1";
+}
+
+std::string lammpsPairStyle(const dem::ContactParameters& c, double gn) {
+  return "pair_style gran/" + lammpsHookeLaw(c, gn) + (c.tension ? "" : " limit_damping") +
+         "\npair_coeff * *\n";
+}
+
+std::string lammpsRunHead(const std::string& data_file, double skin,
+                          const dem::ContactParameters& c, double dt) {
+  return "units si\natom_style sphere\nboundary f f f\ncomm_modify vel yes\nread_data " +
+         data_file + "\nneighbor " + num(skin) + " bin\nneigh_modify delay 0 every 1 check yes\n" +
+         lammpsPairStyle(c, c.gn) + "timestep " + num(dt) + "\n";
 }
 
 std::string lammpsDataFile(const ParticleSet& p, const Vec3& lo, const Vec3& hi, int grain_types,

@@ -43,6 +43,17 @@ struct LammpsExport {
 /// wall/gran take it, with normal damping `gn` (1/s, times the effective mass).
 std::string lammpsHookeLaw(const dem::ContactParameters& c, double gn);
 
+/// "pair_style gran/hooke/history ... [limit_damping]" and "pair_coeff * *" for the grain
+/// pairs of law `c` with normal damping `gn` (1/s); limit_damping unless c.tension.
+std::string lammpsPairStyle(const dem::ContactParameters& c, double gn);
+
+/// The opening of a plain granular run (SI, atom_style sphere, fixed boundaries): reads
+/// `data_file`, lists pairs within `skin` (m) checked every step, the grain law `c` with
+/// damping c.gn (lammpsPairStyle) and the time step `dt` (s). Walls, integration and run
+/// follow it.
+std::string lammpsRunHead(const std::string& data_file, double skin,
+                          const dem::ContactParameters& c, double dt);
+
 /// A LAMMPS data file (atom_style sphere, SI) of `particles` in the box [lo, hi] (m):
 /// atom i + 1 of type interval + 1 (`grain_types` for a grain of no interval), with
 /// diameter, density, position and velocities. `marker`: one more atom, of type

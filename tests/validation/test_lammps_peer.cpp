@@ -70,14 +70,7 @@ std::vector<PeerState> runLammps(const QString& dir, const ParticleSet& particle
   writeTextFileAtomically(d + "/peer.data", lammpsDataFile(particles, lo, hi, 1, std::nullopt));
   double r_min = 1e300;
   for (double r : particles.radius) r_min = std::min(r_min, r);
-  std::string deck =
-      "units si\natom_style sphere\nboundary f f f\ncomm_modify vel yes\n"
-      "read_data peer.data\n";
-  deck += "neighbor " + formatRoundTrip(s.skin_fraction * r_min) +
-          " bin\nneigh_modify delay 0 every 1 check yes\n";
-  deck += "pair_style gran/" + lammpsHookeLaw(s.particle, s.particle.gn) +
-          (s.particle.tension ? "" : " limit_damping") + "\npair_coeff * *\n";
-  deck += "timestep " + formatRoundTrip(s.dt) + "\n";
+  std::string deck = lammpsRunHead("peer.data", s.skin_fraction * r_min, s.particle, s.dt);
   deck += wallFixes(walls, lammpsHookeLaw(s.wall, s.wall.gn));
   deck += "fix integrate all nve/sphere\nthermo 1000000000\nrun " + std::to_string(steps) + "\n";
   deck +=
