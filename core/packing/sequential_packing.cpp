@@ -42,8 +42,8 @@ struct Face {
 // Doubles from raw 64-bit draws, identical on every platform (std distributions are not).
 double unitDraw(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-Eigen::Matrix3d randomRotation(std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
+// A uniformly random rotation from the next three draws of `rng`.
+Eigen::Matrix3d randomRotation(std::mt19937_64& rng) {
   // Uniform random unit quaternion (Shoemake).
   const double u1 = unitDraw(rng), u2 = unitDraw(rng), u3 = unitDraw(rng);
   const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
@@ -406,17 +406,29 @@ class Packer {
     Vec3 mean = Vec3::Zero();
     for (int i = 0; i < count; ++i) mean += p[static_cast<std::size_t>(i)];
     mean /= count;
-    const Eigen::Matrix3d rotation = randomRotation(options_.seed);
-    for (int i = 0; i < count; ++i) {
-      const Vec3 q = rotation * (p[static_cast<std::size_t>(i)] - mean);
-      if (!container_.containsSphere(q, r[static_cast<std::size_t>(i)])) {
-        throw InputError::field("specimen.container", container_.describe(),
-                                "too small for the seed tetrahedron of the four largest grains "
-                                "(d " +
-                                    formatShort(2 * r[0]) + " m); enlarge it");
+    // The seed's orientation is random; in a container only a little wider than the
+    // seed, some orientations fit and others do not: the first of a few that fits.
+    constexpr int kSeedOrientations = 1000;
+    std::mt19937_64 rng(options_.seed);
+    std::array<Vec3, 4> q;
+    bool fits = false;
+    for (int attempt = 0; attempt < kSeedOrientations && !fits; ++attempt) {
+      const Eigen::Matrix3d rotation = randomRotation(rng);
+      fits = true;
+      for (int i = 0; i < count && fits; ++i) {
+        const auto s = static_cast<std::size_t>(i);
+        q[s] = rotation * (p[s] - mean);
+        fits = container_.containsSphere(q[s], r[s]);
       }
-      place(q, k[static_cast<std::size_t>(i)]);
     }
+    if (!fits) {
+      throw InputError::field("specimen.container", container_.describe(),
+                              "too small for the seed tetrahedron of the four largest grains "
+                              "(d " +
+                                  formatShort(2 * r[0]) + " m) in any orientation; enlarge it");
+    }
+    for (int i = 0; i < count; ++i)
+      place(q[static_cast<std::size_t>(i)], k[static_cast<std::size_t>(i)]);
     if (count == 4) {
       addFace({0, 1, 2}, 3);
       addFace({0, 1, 3}, 2);

@@ -371,6 +371,26 @@ class TestSequentialPacking : public QObject {
     }
     QVERIFY(threw);
   }
+
+  void seedTurnsUntilItFitsANarrowCylinder() {
+    // Four 1.835 mm grains in a 4 mm tube: the tetrahedron's centres lie 1.12 mm from
+    // their mean, the tube leaves them 1.08 mm from its axis. Turned at random, the seed
+    // sticks out in some orientations and not in others (a face down needs 1.06 mm):
+    // every seed must find one that fits (the tube is too narrow for the front to grow
+    // far; the report says so).
+    const GradingCurve curve({{1.83e-3, 0}, {1.84e-3, 100}});
+    const Container tube = Container::cylinder(4e-3, 12e-3);
+    const ParticleList list = buildParticleList(splitEqualMass(curve, 1), tube, {0.5, 2650});
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      const PackingResult r =
+          pack({makeGsdReport(curve, list), tube}, Arrangement::LayerWise, PackingFill::Original,
+               seed);
+      QVERIFY(r.particles.size() >= 4);
+      QVERIFY(worstOverlap(r.particles) < 1e-8);
+      for (std::size_t i = 0; i < r.particles.size(); ++i)
+        QVERIFY(tube.containsSphere(r.particles.position[i], r.particles.radius[i], 1e-12));
+    }
+  }
 };
 
 QTEST_APPLESS_MAIN(TestSequentialPacking)
