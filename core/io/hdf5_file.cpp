@@ -1,5 +1,7 @@
 #include "io/hdf5_file.hpp"
 
+#include <algorithm>
+
 #include "common/error.hpp"
 
 namespace soilfabric::hdf5 {
@@ -27,6 +29,13 @@ QuietErrors::QuietErrors() {
 QuietErrors::~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, old_func_, old_data_); }
 
 namespace {
+
+// HDF5 closes what is still open when the program exits. After a corrupt file, a file
+// whose metadata cannot be evicted never closes, and that last attempt prints "infinite
+// loop closing library" and a list of its internals after SoilFabric's own error. Every
+// handle SoilFabric opens is closed by Handle (and files are written atomically), so
+// nothing is left for that pass to do. It must be turned off before HDF5's first call.
+[[maybe_unused]] const bool kNoCloseAtExit = H5dont_atexit() >= 0;
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw Error("HDF5: " + what + " failed");
@@ -59,6 +68,16 @@ void writeTyped(hid_t parent, const std::string& name, hid_t file_type, hid_t me
                 const void* data, std::size_t rows, std::size_t columns, const std::string& units) {
   Handle space = dataspace(rows, columns);
   Handle creation = untimedCreation(H5P_DATASET_CREATE);
+  if (rows * columns > 0) {
+    // A checksum on every chunk: damaged values are refused on reading, where without it
+    // a flipped byte in a position or a velocity read back as a plausible wrong number.
+    // Chunks of at most about 1 MiB (whole rows) keep reading memory-friendly.
+    constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
+    const std::size_t chunk_rows = std::clamp<std::size_t>(kChunkBytes / (8 * columns), 1, rows);
+    const hsize_t chunk[2] = {chunk_rows, columns};
+    check(H5Pset_chunk(creation.get(), columns == 1 ? 1 : 2, chunk), "chunked layout");
+    check(H5Pset_fletcher32(creation.get()), "checksum filter");
+  }
   Handle set(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, creation.get(),
                         H5P_DEFAULT),
              H5Dclose);
@@ -113,8 +132,9 @@ std::vector<T> readTyped(hid_t parent, const std::string& name, std::size_t rows
   std::vector<T> out(rows * columns);
   if (!out.empty() &&
       H5Dread(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0) {
-    throw InputError(context + ": dataset \"" + name +
-                     "\" cannot be read (file corrupt or cut short)");
+    throw InputError(
+        context + ": dataset \"" + name +
+        "\" cannot be read (file corrupt or cut short: a chunk is missing or fails its checksum)");
   }
   return out;
 }
@@ -123,9 +143,11 @@ std::vector<T> readTyped(hid_t parent, const std::string& name, std::size_t rows
 
 Handle createFile(const std::string& path) {
   // The 1.8+ object format stores attributes above 64 kB (a scene with many explicit
-  // particles) densely; the 1.6 default would refuse them.
+  // particles) densely; the 1.6 default would refuse them. The 1.10 format indexes a
+  // checksummed dataset of one chunk in its header: without it every dataset's chunk
+  // B-tree would make a small result file two to three times larger.
   Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
   // The root group records no modification time either (see untimedCreation).
   Handle creation = untimedCreation(H5P_FILE_CREATE);
   Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, creation.get(), access.get()), H5Fclose);

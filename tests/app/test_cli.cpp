@@ -528,6 +528,30 @@ class TestCli : public QObject {
     QCOMPARE(runCli({"compact", "--in", dir.filePath("none.h5"), "--out", dir.filePath("x.h5")})
                  .exit_code,
              2);
+    // Damaged bytes: refused with exit 2 and SoilFabric's one-line message, not followed
+    // by HDF5's complaints at exit (a damaged superblock left a file it could not close,
+    // and it printed a list of its internals after the error); or, where the damage hit
+    // bytes the file does not use, run as the intact file is.
+    QFile packed_file(dir.filePath("s.h5"));
+    QVERIFY(packed_file.open(QIODevice::ReadOnly));
+    const QByteArray bytes = packed_file.readAll();
+    int refused = 0;
+    for (qsizetype at = 0; at + 8 <= bytes.size(); at += bytes.size() / 7) {
+      QByteArray damaged = bytes;
+      for (qsizetype k = 0; k < 8; ++k) damaged[at + k] = static_cast<char>(0xff - k);
+      const QString path = dir.filePath(QString("damaged-%1.h5").arg(at));
+      QFile out(path);
+      QVERIFY(out.open(QIODevice::WriteOnly));
+      out.write(damaged);
+      out.close();
+      const CliResult r = runCli({"export", "--in", path, "--csv", dir.filePath("csv")});
+      QVERIFY2(!r.err.contains("closing library"), qPrintable(r.err));
+      if (r.exit_code == 2) {
+        ++refused;
+        QVERIFY2(r.err.trimmed().count('\n') == 0 && r.err.contains("damaged-"), qPrintable(r.err));
+      }
+    }
+    QVERIFY2(refused >= 4, qPrintable(QString::number(refused)));
     // Too short to settle: exit 1, the state still written, the reason said.
     const QString short_scene = writeFile(
         dir, "short.json", QByteArray(kSmallScene).replace("\"t_end\": 0.02", "\"t_end\": 1e-5"));

@@ -193,6 +193,7 @@ class TestResultFile : public QObject {
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QByteArray bytes = f.readAll();
     std::mt19937 rng(3);
+    int refused = 0, read_back = 0;
     for (int trial = 0; trial < 40; ++trial) {
       QByteArray damaged = bytes;
       const qsizetype at = static_cast<qsizetype>(rng() % static_cast<unsigned>(bytes.size() - 64));
@@ -202,14 +203,24 @@ class TestResultFile : public QObject {
       QVERIFY(out.open(QIODevice::WriteOnly));
       out.write(damaged);
       out.close();
-      // Either a clean InputError, or (damage in unused or raw data bytes) a result that
-      // passes every consistency check. Never a crash.
+      // Either a clean InputError, or (damage in bytes the file does not use) exactly what
+      // was written: data chunks and metadata carry checksums, so damaged values are
+      // never read back as plausible wrong ones. Never a crash.
       try {
         const ResultFile r = readResultFile(path.toStdString());
-        QVERIFY(r.particles.consistent());
+        QVERIFY2(r.particles == written.particles && r.contacts == written.contacts &&
+                     r.time_series == written.time_series && r.frames == written.frames &&
+                     r.walls == written.walls && r.scene_json == written.scene_json &&
+                     r.stage == written.stage &&
+                     r.packing_report_json == written.packing_report_json,
+                 qPrintable(QString("damage at byte %1 read back as other data").arg(at)));
+        ++read_back;
       } catch (const InputError&) {
+        ++refused;
       }
     }
+    QVERIFY(refused > 20);  // most bytes of the file are data or metadata
+    qInfo("%d damaged files refused, %d read back unchanged", refused, read_back);
   }
 
   void fuzzFindingsAreRefused() {
