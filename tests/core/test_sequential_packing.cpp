@@ -382,9 +382,8 @@ class TestSequentialPacking : public QObject {
     const Container tube = Container::cylinder(4e-3, 12e-3);
     const ParticleList list = buildParticleList(splitEqualMass(curve, 1), tube, {0.5, 2650});
     for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-      const PackingResult r =
-          pack({makeGsdReport(curve, list), tube}, Arrangement::LayerWise, PackingFill::Original,
-               seed);
+      const PackingResult r = pack({makeGsdReport(curve, list), tube}, Arrangement::LayerWise,
+                                   PackingFill::Original, seed);
       QVERIFY(r.particles.size() >= 4);
       QVERIFY(worstOverlap(r.particles) < 1e-8);
       for (std::size_t i = 0; i < r.particles.size(); ++i)
