@@ -89,6 +89,34 @@ void traceContacts(std::ofstream& out, double t, const std::vector<ContactRow>& 
   }
 }
 
+// A start with a deep overlap is allowed (runs that push particles apart), but the energy
+// in its springs drives the run from the first step: the user should know.
+void warnOfDeepStartingOverlap(const ParticleSet& initial, const dem::Simulation& sim) {
+  constexpr double kDeep = 0.1;  // of the smaller radius
+  double deepest = 0.0;
+  const ContactRow* worst = nullptr;
+  std::vector<ContactRow> contacts = sim.contacts();
+  for (const ContactRow& c : contacts) {
+    const bool held = initial.fixed[static_cast<std::size_t>(c.a)] != 0 &&
+                      (c.b < 0 || initial.fixed[static_cast<std::size_t>(c.b)] != 0);
+    if (held) continue;  // nothing moves: the springs never let go of their energy
+    double r = initial.radius[static_cast<std::size_t>(c.a)];
+    if (c.b >= 0) r = std::min(r, initial.radius[static_cast<std::size_t>(c.b)]);
+    if (c.overlap / r > deepest) {
+      deepest = c.overlap / r;
+      worst = &c;
+    }
+  }
+  if (worst == nullptr || deepest <= kDeep) return;
+  const std::string other = worst->b >= 0 ? "particles[" + std::to_string(worst->b) + "]"
+                                          : "walls[" + std::to_string(-1 - worst->b) + "]";
+  std::fprintf(stderr,
+               "simulate: warning: particles[%d] and %s start overlapping by %s m (%.0f %% of "
+               "the smaller radius); the springs hold %s J, released from the first step\n",
+               worst->a, other.c_str(), formatShort(worst->overlap).c_str(), 100.0 * deepest,
+               formatShort(sim.elasticEnergy()).c_str());
+}
+
 }  // namespace
 
 int runSimulateCommand(const Args& args) {
@@ -106,6 +134,7 @@ int runSimulateCommand(const Args& args) {
         formatShort(step.dt).c_str(), formatShort(step.stable_limit).c_str());
   }
   dem::Simulation sim(initial, wallsOf(scene), dem::simulationSettings(scene, step.dt));
+  warnOfDeepStartingOverlap(initial, sim);
 
   const dem::RunLength length = dem::runLength(scene.time, step.dt);
   const std::int64_t every = length.output_every;

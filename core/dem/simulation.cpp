@@ -135,9 +135,38 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
   orderByCell();
   setUpParticles();
   buildNeighbourList();
+  refuseImpossibleStart();
   computeForces();
   driveServoWalls();
   energy_start_ = totalEnergy();
+}
+
+void Simulation::refuseImpossibleStart() const {
+  const auto free = [&](std::size_t i) { return p_.fixed[i] == 0; };
+  for (const Pair& pr : pairs_) {
+    const auto i = static_cast<std::size_t>(pr.i), j = static_cast<std::size_t>(pr.j);
+    if (p_.position[i] != p_.position[j] || !(free(i) || free(j))) continue;
+    const auto [a, b] = std::minmax(id_of_[i], id_of_[j]);
+    throw InputError::field(
+        "particles[" + std::to_string(a) + "] and particles[" + std::to_string(b) + "]",
+        "the same centre",
+        "two particles may not start at one point: their contact has no "
+        "normal to push them apart along");
+  }
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (!free(i)) continue;
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      // The centre's own clearance: below 0 it lies on the wall's far side.
+      const double clearance = wallGap(walls_[w], p_.position[i], 0.0);
+      if (clearance >= 0.0) continue;
+      throw InputError::field(
+          "particles[" + std::to_string(id_of_[i]) + "]",
+          "centre " + formatShort(-clearance) + " m beyond walls[" + std::to_string(w) + "]",
+          walls_[w].cylinder() ? "a free particle must start with its centre inside the cylinder"
+                               : "a free particle must start with its centre on the side the "
+                                 "wall's normal points to");
+    }
+  }
 }
 
 Simulation::Simulation(const SimulationCheckpoint& c, const SimulationSettings& s)

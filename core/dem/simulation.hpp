@@ -103,7 +103,9 @@ struct StepStatus {
 class Simulation {
  public:
   /// Takes the particles' position, velocity, angular velocity, radius, density and fixed
-  /// flags. Throws InputError if a particle has radius or density <= 0 or the step is not > 0.
+  /// flags. Throws InputError if a particle has radius or density <= 0 or the step is not > 0,
+  /// if two particles (not both fixed) share a centre, or if a free particle's centre lies
+  /// beyond a wall (behind a plane, outside a cylinder).
   Simulation(const ParticleSet& particles, std::vector<Wall> walls, const SimulationSettings& s);
   /// Resumes the run `checkpoint` was taken from; `s` must be the settings it ran with.
   /// Throws InputError if the checkpoint's arrays do not fit together.
@@ -178,6 +180,9 @@ class Simulation {
   };
   void setUpParticles();  // masses, skin, damping, features and zeroed work arrays
   void buildNeighbourList();
+  // Throws InputError for a start no run can make sense of: two particles (not both
+  // fixed) at one centre, or a free particle's centre beyond a wall.
+  void refuseImpossibleStart() const;
   // wall_near_* and the wall entries from the positions now: walls with a gap below
   // `reach` (m) or an open contact, springs carried over from the old entries (or, when
   // given, from per-slot arrays of n * walls, slot i * walls + w: a checkpoint's).

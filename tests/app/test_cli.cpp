@@ -266,6 +266,52 @@ class TestCli : public QObject {
     QVERIFY(w.err.contains("warning"));
   }
 
+  void simulateRefusesAnImpossibleStartAndWarnsOfADeepOverlap_data() {
+    QTest::addColumn<QString>("particles");
+    QTest::addColumn<QString>("walls");
+    QTest::addColumn<int>("exit_code");
+    QTest::addColumn<QString>("said");
+    QTest::newRow("centre behind a wall") << R"([{"x": [0, 0, 0.002]}, {"x": [0, 0, -0.0005]}])"
+                                          << R"([{"point": [0, 0, 0], "normal": [0, 0, 1]}])" << 2
+                                          << "particles[1] = centre 0.0005 m beyond walls[0]";
+    QTest::newRow("centre outside a cylinder cell") << R"([{"x": [0.0055, 0, 0]}], "oedometer": {},
+              "specimen": {"container": {"cylinder": {"diameter": 0.01, "height": 0.01}}})"
+                                                    << "null" << 2 << "inside the cylinder";
+    QTest::newRow("two at one point") << R"([{"x": [0, 0, 0]}, {"x": [0, 0, 0]}])"
+                                      << "[]" << 2 << "particles[0] and particles[1]";
+    QTest::newRow("both fixed at one point")
+        << R"([{"x": [0, 0, 0], "fixed": true}, {"x": [0, 0, 0], "fixed": true}])"
+        << "[]" << 0 << "";
+    QTest::newRow("fixed behind a wall")
+        << R"([{"x": [0, 0, -0.003], "fixed": true}])"
+        << R"([{"point": [0, 0, 0], "normal": [0, 0, 1]}])" << 0 << "";
+    QTest::newRow("deep overlap") << R"([{"x": [0, 0, 0]}, {"x": [0.0015, 0, 0]}])"
+                                  << "[]" << 0
+                                  << "overlapping by 0.0005 m (50 % of the smaller radius)";
+    QTest::newRow("shallow overlap") << R"([{"x": [0, 0, 0]}, {"x": [0.00199, 0, 0]}])"
+                                     << "[]" << 0 << "";
+  }
+  void simulateRefusesAnImpossibleStartAndWarnsOfADeepOverlap() {
+    QFETCH(QString, particles);
+    QFETCH(QString, walls);
+    QFETCH(int, exit_code);
+    QFETCH(QString, said);
+    QTemporaryDir dir;
+    const QString scene =
+        writeFile(dir, "s.json",
+                  QString(R"({"particles": %1, "time": {"steps": 10}%2})")
+                      .arg(particles, walls == "null" ? "" : ", \"walls\": " + walls)
+                      .toUtf8());
+    const CliResult r = runCli({"simulate", scene, "--out", dir.filePath("s.h5")});
+    QCOMPARE(r.exit_code, exit_code);
+    QCOMPARE(QFile::exists(dir.filePath("s.h5")), exit_code == 0);
+    if (said.isEmpty()) {
+      QVERIFY2(!r.err.contains("warning") && !r.err.contains("error"), qPrintable(r.err));
+    } else {
+      QVERIFY2(r.err.contains(said), qPrintable(r.err));
+    }
+  }
+
   void helpAndVersion() {
     for (const QString& c :
          {QString("gsd"), QString("pack"), QString("compact"), QString("analyse"),
