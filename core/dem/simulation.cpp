@@ -142,10 +142,10 @@ Simulation::Simulation(const ParticleSet& particles, std::vector<Wall> walls,
 }
 
 void Simulation::refuseImpossibleStart() const {
-  const auto free = [&](std::size_t i) { return p_.fixed[i] == 0; };
+  const auto moves = [&](std::size_t i) { return p_.fixed[i] == 0; };
   for (const Pair& pr : pairs_) {
     const auto i = static_cast<std::size_t>(pr.i), j = static_cast<std::size_t>(pr.j);
-    if (p_.position[i] != p_.position[j] || !(free(i) || free(j))) continue;
+    if (p_.position[i] != p_.position[j] || !(moves(i) || moves(j))) continue;
     const auto [a, b] = std::minmax(id_of_[i], id_of_[j]);
     throw InputError::field(
         "particles[" + std::to_string(a) + "] and particles[" + std::to_string(b) + "]",
@@ -154,7 +154,7 @@ void Simulation::refuseImpossibleStart() const {
         "normal to push them apart along");
   }
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (!free(i)) continue;
+    if (!moves(i)) continue;
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       // The centre's own clearance: below 0 it lies on the wall's far side.
       const double clearance = wallGap(walls_[w], p_.position[i], 0.0);
