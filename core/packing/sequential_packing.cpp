@@ -33,7 +33,7 @@ constexpr int kProgressEvery = 512;
 struct Face {
   std::array<std::int32_t, 3> v{};
   std::int32_t apex = kNone;
-  double priority = 0.0;  // complete mode: normalised distance of the face from the centre
+  double priority = 0.0;  // complete mode: its place in the front order (frontOrder)
   // Two spheres that blocked the face's last trial (kNone if not two): while both block a
   // finer trial too, its outcome is known without a grid query.
   std::array<std::int32_t, 2> blocked_by{kNone, kNone};
@@ -91,6 +91,11 @@ class Packer {
       total_mass_ += static_cast<double>(c.count) * c.particle_mass;
     findIntervalsLeft();
     buildWalls();
+    // A quarter of the finest diameter: the porosity as grown moves by at most a few
+    // thousandths against the exact distance order (docs/benchmarks.md).
+    constexpr double kBandOfFinestDiameter = 0.25;
+    band_per_u_ =
+        0.5 * metric_.extent().minCoeff() / (kBandOfFinestDiameter * 2.0 * smallestRadius(list));
     result_.particles.position.reserve(static_cast<std::size_t>(total_));
     result_.particles.radius.reserve(static_cast<std::size_t>(total_));
   }
@@ -367,10 +372,29 @@ class Packer {
     return sum / count;
   }
 
+  // Complete mode takes the faces by their distance from the centre, in bands a fraction
+  // of the finest grain thick, and within a band along a Morton curve through the
+  // container: consecutive faces are neighbours, whose spheres and cells are still in
+  // the cache (taking them by exact distance jumps around the whole front, which for a
+  // million grains is far larger than the cache). The value: band + curve position / 2^30.
+  double frontOrder(const Vec3& location) const {
+    const double u = normalisedDistance(metric_, location);
+    const Vec3 q = (location.cwiseQuotient(container_.extent()) + Vec3::Constant(0.5))
+                       .cwiseMax(0.0)
+                       .cwiseMin(1.0 - 1e-9);
+    constexpr int kBits = 10;  // per axis: cells of 1/1024 of the container
+    std::uint64_t morton = 0;
+    const auto x = static_cast<std::uint64_t>(q.x() * (1 << kBits)),
+               y = static_cast<std::uint64_t>(q.y() * (1 << kBits)),
+               z = static_cast<std::uint64_t>(q.z() * (1 << kBits));
+    for (int bit = kBits - 1; bit >= 0; --bit)
+      morton = (morton << 3) | (((z >> bit) & 1) << 2) | (((y >> bit) & 1) << 1) | ((x >> bit) & 1);
+    return std::floor(u * band_per_u_) + static_cast<double>(morton) * 0x1.0p-30;
+  }
+
   void addFace(const std::array<std::int32_t, 3>& v, std::int32_t apex) {
     Face f{v, apex, 0.0};
-    if (options_.fill == PackingFill::Complete)
-      f.priority = normalisedDistance(metric_, faceLocation(v));
+    if (options_.fill == PackingFill::Complete) f.priority = frontOrder(faceLocation(v));
     const auto index = static_cast<std::int32_t>(faces_.size());
     faces_.push_back(f);
     if (options_.fill == PackingFill::Original) {
@@ -672,7 +696,8 @@ class Packer {
   std::int64_t placed_ = 0;
   bool cancelled_ = false;
   double placed_mass_ = 0.0, total_mass_ = 0.0;  // of the particles placed, of the list (kg)
-  double front_u_ = 0.0;                         // outermost normalised distance of a placed centre
+  double band_per_u_ = 0.0;  // bands of the complete-mode front order per unit of distance
+  double front_u_ = 0.0;     // outermost normalised distance of a placed centre
   std::vector<Wall> walls_;
   std::vector<Face> faces_;
   FaceSet closed_;

@@ -2,10 +2,14 @@
 // deterministic, complete for NG and WG, layer-wise and discrete measurably different.
 #include <QtTest>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <vector>
 
 #include "common/error.hpp"
 #include "gsd/gsd_report.hpp"
+#include "packing/packing_measures.hpp"
 #include "packing/packing_report.hpp"
 #include "packing/sequential_packing.hpp"
 #include "scene/scene_reader.hpp"
@@ -199,6 +203,37 @@ class TestSequentialPacking : public QObject {
       const PackingMeasures m = makePackingReport(r, c.container, 0.35, o).measures;
       QVERIFY2(std::abs(m.size_distance_correlation) < 0.1,
                qPrintable(QString("%1: %2").arg(file).arg(m.size_distance_correlation)));
+    }
+  }
+
+  void completeModeGrowsOutwardsNeighbourAfterNeighbour() {
+    // The front is taken by distance from the centre in thin bands, and along a curve
+    // through the container within a band (docs/packing.md): the specimen still grows
+    // outwards, and each grain is placed next to the one before (by exact distance, the
+    // next grain could be anywhere on the front: 5-7 coarse diameters away in a 20 mm box).
+    const Case c = preset("ng-cu2.0.json", 0.016);
+    for (Arrangement a : {Arrangement::LayerWise, Arrangement::Discrete}) {
+      const ParticleSet ps = pack(c, a, PackingFill::Complete).particles;
+      const double d_max = 2.0 * *std::max_element(ps.radius.begin(), ps.radius.end());
+      std::vector<double> steps;
+      double si = 0, su = 0, sii = 0, suu = 0, siu = 0;
+      const auto n = static_cast<double>(ps.size());
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (i > 0) steps.push_back((ps.position[i] - ps.position[i - 1]).norm() / d_max);
+        const double u = normalisedDistance(c.container, ps.position[i]);
+        const auto x = static_cast<double>(i);
+        si += x, su += u, sii += x * x, suu += u * u, siu += x * u;
+      }
+      const double correlation =
+          (siu - si * su / n) / std::sqrt((sii - si * si / n) * (suu - su * su / n));
+      std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+      const double median_step = steps[steps.size() / 2];
+      const QString what = QString("%1: corr(placement order, distance) %2, median step %3 d_max")
+                               .arg(a == Arrangement::LayerWise ? "layer-wise" : "discrete")
+                               .arg(correlation)
+                               .arg(median_step);
+      QVERIFY2(correlation > 0.8, qPrintable(what));
+      QVERIFY2(median_step < 2.0, qPrintable(what));
     }
   }
 
