@@ -3,7 +3,7 @@
 /// A set of faces of the packing front, each three obstacle ids in any order: which faces
 /// are closed (interior). Open addressing in one flat array, since the front asks about
 /// faces several times per placed sphere and node-based sets spend that time chasing
-/// pointers.
+/// pointers; the slots go by the newest member, for the cache (hash()).
 
 #include <algorithm>
 #include <array>
@@ -43,10 +43,14 @@ class FaceSet {
     std::sort(v.begin(), v.end());
     return v;
   }
+  // The slot follows the face's newest member (its largest id), four slots per id, the
+  // other two members choosing among them. The front asks about faces of spheres placed a
+  // moment ago, and placed near each other: their slots lie together and stay cached,
+  // where a scrambling hash spread them over a table as large as the specimen.
   static std::size_t hash(const Face& k) {
-    std::uint64_t h = 0x9E3779B97F4A7C15ull;
-    for (std::int32_t x : k) h = (h ^ static_cast<std::uint32_t>(x)) * 0x100000001B3ull;
-    return static_cast<std::size_t>(h ^ (h >> 29));
+    const std::uint32_t others = static_cast<std::uint32_t>(k[0]) * 0x9E3779B1u ^
+                                 static_cast<std::uint32_t>(k[1]) * 0x85EBCA77u;
+    return (static_cast<std::size_t>(static_cast<std::uint32_t>(k[2])) << 2) + (others >> 30);
   }
   // Element by element: std::array's == calls memcmp, which costs more than the probe.
   static bool same(const Face& a, const Face& b) {

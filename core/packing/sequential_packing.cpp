@@ -175,12 +175,9 @@ class Packer {
   }
 
   // --- geometry checks ---
-  const Vec3& centre(std::int32_t id) const {
-    return result_.particles.position[static_cast<std::size_t>(id)];
-  }
-  double radius(std::int32_t id) const {
-    return result_.particles.radius[static_cast<std::size_t>(id)];
-  }
+  // From the grid, which keeps centre and radius side by side: one memory access for both.
+  const Vec3& centre(std::int32_t id) const { return grid_.centre(id); }
+  double radius(std::int32_t id) const { return grid_.radius(id); }
   Sphere sphere(std::int32_t id) const { return {centre(id), radius(id)}; }
 
   // Face members are obstacle ids: >= 0 a placed sphere, < 0 container wall -1-w.

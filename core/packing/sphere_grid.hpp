@@ -40,6 +40,10 @@ class SphereGrid {
   template <typename Visit>
   bool forEachNearAbove(const Vec3& centre, double radius, std::int32_t above, Visit&& visit) const;
 
+  /// Centre (m) and radius (m) of stored sphere `id`.
+  const Vec3& centre(std::int32_t id) const { return stored_[static_cast<std::size_t>(id)].centre; }
+  double radius(std::int32_t id) const { return stored_[static_cast<std::size_t>(id)].radius; }
+
   std::size_t levelCount() const { return levels_.size(); }
 
  private:
