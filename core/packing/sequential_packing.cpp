@@ -91,8 +91,8 @@ class Packer {
       total_mass_ += static_cast<double>(c.count) * c.particle_mass;
     findIntervalsLeft();
     buildWalls();
-    // A quarter of the finest diameter: the porosity as grown moves by at most a few
-    // thousandths against the exact distance order (docs/benchmarks.md).
+    // A quarter of the finest diameter: against the exact distance order the porosity as
+    // grown moved by -0.022 to +0.004 (docs/benchmarks.md); thicker bands pack looser.
     constexpr double kBandOfFinestDiameter = 0.25;
     band_per_u_ =
         0.5 * metric_.extent().minCoeff() / (kBandOfFinestDiameter * 2.0 * smallestRadius(list));
