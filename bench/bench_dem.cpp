@@ -1,9 +1,11 @@
 // DEM throughput on a dense polydisperse oedometer-like scene: a complete packing of a
 // study preset in its box with six walls, the top wall pressing down slowly.
-// Usage: bench_dem PRESET.json PARTICLES STEPS [CONTACT [generic]]   (threads from OMP_NUM_THREADS)
+// Usage: bench_dem PRESET.json PARTICLES STEPS [CONTACT [generic]] [--lammps DIR] [--skin F]
+//        [--scalar-pairs]   (threads from OMP_NUM_THREADS)
 // CONTACT: "scene" (default: the preset's law), "no-rolling" (beta 0), "frictionless"
 // (mu 0, beta 0) or "elastic" (mu 0, beta 0, no damping); "generic" runs the force loop
-// that computes every feature, to measure what the specialised loops save. Radii are
+// that computes every feature, to measure what the specialised loops save; --scalar-pairs
+// keeps the pair law scalar where the processor has AVX-512 (pair_kernel.hpp). Radii are
 // grown by 0.5 % so that the packing's tangent pairs all touch: a dense network like a
 // compacted specimen's, where the per-contact arithmetic is what costs.
 // Prints one Markdown row: particles, threads, steps, contact law, loop, particle-steps per
@@ -119,11 +121,21 @@ std::pair<ParticleSet, Container> denseSpecimen(const Scene& scene, const std::s
 namespace {
 int run(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: bench_dem PRESET.json PARTICLES STEPS [CONTACT [generic]]\n");
+    std::fprintf(stderr,
+                 "usage: bench_dem PRESET.json PARTICLES STEPS [CONTACT [generic]] "
+                 "[--lammps DIR] [--skin F] [--scalar-pairs]\n");
     return 2;
   }
   std::string lammps_dir;
   std::optional<double> skin;
+  bool scalar_pairs = false;
+  for (int a = 1; a < argc; ++a) {
+    if (std::string(argv[a]) != "--scalar-pairs") continue;
+    scalar_pairs = true;
+    for (int b = a; b + 1 < argc; ++b) argv[b] = argv[b + 1];
+    --argc;
+    break;
+  }
   for (int a = 1; a + 1 < argc;) {
     const std::string flag = argv[a];
     if (flag != "--lammps" && flag != "--skin") {
@@ -153,6 +165,7 @@ int run(int argc, char** argv) {
     if (contact == "elastic") p->gn = p->gt = 0.0, p->restitution.reset();
   }
   settings.specialise = !generic;
+  settings.vector_pairs = !scalar_pairs;
   if (skin) settings.skin_fraction = *skin;
   ParticleSet dense = packed;
   for (double& r : dense.radius) r *= 1.005;

@@ -13,6 +13,11 @@ bin="${1:-$root/build/release}/bench/bench_dem"
 steps="${2:-2000}"
 rounds="${3:-3}"
 command -v lmp > /dev/null || { echo "run_lammps_compare: no lmp (apt-get install lammps)" >&2; exit 2; }
+# A virtual machine's CPUs can differ in speed (by 25-30 % at times on the machine of
+# docs/benchmarks.md): the one-thread and one-rank runs of both engines share one CPU
+# (SOILFABRIC_BENCH_CPU, default 0), so their ratio compares the engines, not the CPUs.
+one_cpu=()
+command -v taskset > /dev/null && one_cpu=(taskset -c "${SOILFABRIC_BENCH_CPU:-0}")
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 best() { sort -g | tail -1; }
@@ -22,14 +27,16 @@ for n in 10000 40000; do
   declare -A rate=()
   for t in 1 2; do
     rate[sf$t]="$(for r in $(seq "$rounds"); do
-      OMP_NUM_THREADS=$t "$bin" "$root/resources/scenes/default.json" "$n" "$steps" no-rolling \
-        --lammps "$work" | awk -F'|' '{print $7 + 0}'
+      pin=()
+      [ "$t" = 1 ] && pin=("${one_cpu[@]}")
+      OMP_NUM_THREADS=$t "${pin[@]}" "$bin" "$root/resources/scenes/default.json" "$n" "$steps" \
+        no-rolling --lammps "$work" | awk -F'|' '{print $7 + 0}'
     done | best)"
   done
   atoms="$(sed -n 's/^\([0-9]*\) atoms$/\1/p' "$work/bench.data")"
   for p in 1 2; do
     rate[lmp$p]="$(cd "$work" && for r in $(seq "$rounds"); do
-      if [ "$p" = 1 ]; then lmp -in in.bench -log none; else
+      if [ "$p" = 1 ]; then "${one_cpu[@]}" lmp -in in.bench -log none; else
         mpirun --allow-run-as-root --oversubscribe -np "$p" lmp -in in.bench -log none; fi |
         awk -v n="$atoms" -v s="$steps" '/^Loop time of/ && $9 == s {print n * s / $4}'
     done | best)"

@@ -72,6 +72,16 @@ add_library(soilfabric_core STATIC
   scene/scene_reader.cpp
   scene/scene_writer.cpp
 )
+# The pair kernel runs only where the processor has AVX-512 (checked at run time); no
+# fused multiply-adds, so its lanes give the scalar law's bits. GCC 12's AVX-512 headers
+# trip its own maybe-uninitialized warning.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(soilfabric_core PRIVATE dem/pair_kernel_avx512.cpp)
+  set_source_files_properties(dem/pair_kernel_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
+else()
+  target_sources(soilfabric_core PRIVATE dem/pair_kernel_none.cpp)
+endif()
 target_include_directories(soilfabric_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -42,6 +42,8 @@ soilfabric_add_qtest(test_sequential_packing SOURCES core/test_sequential_packin
   LIBS soilfabric_core LABELS unit regression)
 soilfabric_add_qtest(test_fabric_analysis SOURCES core/test_fabric_analysis.cpp
   LIBS soilfabric_core LABELS unit validation)
+soilfabric_add_qtest(test_thread_shares SOURCES core/test_thread_shares.cpp
+  LIBS soilfabric_core LABELS unit threads)
 soilfabric_add_qtest(test_study SOURCES core/test_study.cpp
   LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_eta_estimate SOURCES core/test_eta_estimate.cpp

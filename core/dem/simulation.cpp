@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "dem/pair_kernel.hpp"
 #include "dem/rolling_resistance.hpp"
 #include "dem/simulation_detail.hpp"
 #include "dem/wall_contact.hpp"
@@ -262,6 +263,7 @@ void Simulation::setUpParticles() {
   const NormalDamping wall_damping(settings_.wall);
   for (std::size_t i = 0; i < n; ++i) wall_gn_[i] = wall_damping(mass_[i]);
   features_ = contactFeatures(settings_);
+  use_pair_kernel_ = settings_.vector_pairs && pairKernelAvailable();
   force_.assign(n, Vec3::Zero());
   torque_.assign(n, Vec3::Zero());
   wall_force_.assign(walls_.size(), Vec3::Zero());
@@ -389,6 +391,41 @@ void Simulation::computeForces(bool keep_pair_results) {
                   (f.gravity ? 1 : 0)])(keep_pair_results);
 }
 
+template <typename... Phases>
+void Simulation::forEachThreadRun(Phases&&... phases) {
+  shares_.use(omp_get_max_threads());
+  const std::size_t n = p_.size();
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    // A smaller team than planned (nested, limited) splits evenly and measures nothing.
+    const bool planned = threads == omp_get_max_threads();
+    const std::size_t first = planned ? shares_.bound(t, n) : n * t / threads,
+                      last = planned ? shares_.bound(t + 1, n) : n * (t + 1) / threads;
+    double busy = 0.0;
+    bool after_first = false;
+    const auto run = [&](auto& phase) {
+      if (after_first) {
+#pragma omp barrier
+      }
+      after_first = true;
+      const double start = omp_get_wtime();
+      phase(first, last);
+      busy += omp_get_wtime() - start;
+    };
+    (run(phases), ...);
+    if (planned) shares_.record(t, busy);
+  }
+  shares_.rebalance();
+}
+
+std::int64_t Simulation::firstPairOf(std::size_t i) const {
+  const auto at = std::partition_point(pairs_.begin(), pairs_.end(), [&](const Pair& p) {
+    return static_cast<std::size_t>(p.i) < i;
+  });
+  return at - pairs_.begin();
+}
+
 template <bool Friction, bool Damping, bool Rolling, bool Gravity>
 void Simulation::computeForcesFor(bool keep_pair_results) {
   const std::size_t n = p_.size();
@@ -399,7 +436,8 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
   // (Newton's third law), which saves the particle loop's gather. The pairs are taken in
   // list order, the order in which the gather visits a particle's pairs, so the sums are
   // bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
-  const bool scatter = n <= kParallelFrom || omp_get_max_threads() == 1;
+  const bool kernel = Friction && Damping && use_pair_kernel_;
+  const bool scatter = !kernel && (n <= kParallelFrom || omp_get_max_threads() == 1);
   const bool keep = !scatter || keep_pair_results;
   if (scatter) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -407,124 +445,165 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
       torque_[i].setZero();
     }
   }
-#pragma omp parallel for schedule(static) if (n > kParallelFrom && !scatter)
-  for (std::int64_t k = 0; k < m; ++k) {
-    const auto kk = static_cast<std::size_t>(k);
-    const auto i = static_cast<std::size_t>(pairs_[kk].i),
-               j = static_cast<std::size_t>(pairs_[kk].j);
-    const Vec3 d = p_.position[i] - p_.position[j];
-    const double reach = p_.radius[i] + p_.radius[j];
-    const double distance2 = d.squaredNorm();
-    // Apart (no square root needed to tell), or centres coinciding (no normal).
-    const bool apart = !(distance2 < reach * reach) || distance2 <= 0.0;
-    const double distance = apart ? 0.0 : std::sqrt(distance2);
-    const double overlap = reach - distance;
-    if (apart || overlap <= 0.0) {
-      // A pair that did not touch at its last computation has its results and springs
-      // zero already (carried springs are marked, see deriveListArrays): most listed
-      // pairs stay apart, and rewriting them every step is memory traffic for nothing.
-      if (pair_overlap_[kk] != 0.0) {
-        shear_[kk].setZero();
-        rolling_[kk].setZero();
-        pair_result_[kk] = PairResult{};
-        if (Rolling) pair_rolling_moment_[kk].setZero();
-        pair_fn_[kk] = pair_overlap_[kk] = 0.0;
-      }
-      continue;
+  // Vec3 is three doubles, PairResult six and Pair two ints, without padding (the
+  // kernel reads them as such).
+  static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(PairResult) == 2 * sizeof(Vec3) &&
+                sizeof(Pair) == 2 * sizeof(std::int32_t));
+  const auto doubles = [](auto& v) { return reinterpret_cast<double*>(v.data()); };
+  const PairKernelArrays arrays{.pairs = reinterpret_cast<const std::int32_t*>(pairs_.data()),
+                                .position = doubles(p_.position),
+                                .velocity = doubles(p_.velocity),
+                                .spin = doubles(p_.angular_velocity),
+                                .radius = p_.radius.data(),
+                                .m_eff = pair_m_eff_.data(),
+                                .gn = pair_gn_.data(),
+                                .shear = doubles(shear_),
+                                .rolling_spring = doubles(rolling_),
+                                .overlap = pair_overlap_.data(),
+                                .fn = pair_fn_.data(),
+                                .result = doubles(pair_result_),
+                                .rolling_moment = doubles(pair_rolling_moment_),
+                                .kn = pp.kn,
+                                .kt = pp.kt,
+                                .gt = pp.gt,
+                                .mu = pp.mu,
+                                .dt = dt,
+                                .kr = pp.beta * pp.kt,
+                                .eta_mu = pp.eta * pp.mu,
+                                .tension = pp.tension,
+                                .rolling = Rolling,
+                                .rolling_active = Rolling && pp.beta > 0.0};
+  // The pairs [first, last): their forces, springs and (when kept) results.
+  const auto pairRun = [&](std::int64_t first, std::int64_t last) {
+    if (kernel) {
+      pairKernel(arrays, first, last);
+      return;
     }
-    const Vec3 normal = d / distance;  // from j to i
-    const Vec3 arm_i = -p_.radius[i] * normal, arm_j = p_.radius[j] * normal;
-    const Vec3 v_rel = (p_.velocity[i] + p_.angular_velocity[i].cross(arm_i)) -
-                       (p_.velocity[j] + p_.angular_velocity[j].cross(arm_j));
-    const double m_eff = pair_m_eff_[kk];
-    const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
-                                                            pair_gn_[kk], pp, dt, shear_[kk]);
-    PairResult result;
-    result.force = c.force;
-    Vec3 rolling_moment = Vec3::Zero();
-    if (Rolling && pp.beta > 0.0) {
-      const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
-      rolling_moment = rollingMoment(normal, p_.angular_velocity[i] - p_.angular_velocity[j], r_eff,
-                                     c.fn, pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
-    }
-    // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
-    // Without friction there is no tangential force: the lever stays zero, as set.
-    if constexpr (Friction) result.lever = normal.cross(c.force - c.fn * normal);
-    if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
-    pair_overlap_[kk] = overlap;
-    if (keep) {
-      pair_result_[kk] = result;
-      pair_fn_[kk] = c.fn;
-    }
-    if (scatter) {
-      force_[i] += result.force;
-      if (Friction) torque_[i] -= p_.radius[i] * result.lever;
-      if (Rolling) torque_[i] += rolling_moment;
-      force_[j] -= result.force;
-      if (Friction) torque_[j] -= p_.radius[j] * result.lever;
-      if (Rolling) torque_[j] -= rolling_moment;
-    }
-  }
-  const ContactParameters& wp = settings_.wall;
-  const std::size_t walls = walls_.size();
-#pragma omp parallel for schedule(static) if (n > kParallelFrom)
-  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    Vec3 f = scatter   ? force_[i]
-             : Gravity ? Vec3(mass_[i] * settings_.gravity)
-                       : Vec3(Vec3::Zero());
-    Vec3 t = scatter ? torque_[i] : Vec3(Vec3::Zero());
-    // Fixed order: the pairs of i as listed (added above when scattering), then the walls.
-    for (std::int32_t e = scatter ? incidence_offset_[i + 1] : incidence_offset_[i];
-         e < incidence_offset_[i + 1]; ++e) {
-      const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
-      if (code >= 0) {
-        const PairResult& r = pair_result_[static_cast<std::size_t>(code)];
-        f += r.force;
-        if (Friction) t -= p_.radius[i] * r.lever;
-        if (Rolling) t += pair_rolling_moment_[static_cast<std::size_t>(code)];
-      } else {
-        const PairResult& r = pair_result_[static_cast<std::size_t>(~code)];
-        f -= r.force;
-        if (Friction) t -= p_.radius[i] * r.lever;
-        if (Rolling) t -= pair_rolling_moment_[static_cast<std::size_t>(~code)];
-      }
-    }
-    for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
-      const auto slot = static_cast<std::size_t>(e);
-      const Wall& wall = walls_[wall_near_[slot]];
-      const WallTouch touch = touchWall(wall, p_.position[i], p_.radius[i]);
-      const double overlap = touch.overlap;
-      if (overlap <= 0.0) {
-        // Most particles touch no wall: their slots are zero already (cleared when they
-        // last let go; springs may come from a checkpoint), so only an opening contact is.
-        const bool springs = (Friction && wall_shear_[slot] != Vec3::Zero()) ||
-                             (Rolling && wall_rolling_[slot] != Vec3::Zero());
-        if (wall_overlap_[slot] != 0.0 || springs) {
-          wall_shear_[slot].setZero();
-          wall_rolling_[slot].setZero();
-          wall_fn_[slot] = wall_overlap_[slot] = 0.0;
-          wall_particle_force_[slot].setZero();
+    for (std::int64_t k = first; k < last; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const auto i = static_cast<std::size_t>(pairs_[kk].i),
+                 j = static_cast<std::size_t>(pairs_[kk].j);
+      const Vec3 d = p_.position[i] - p_.position[j];
+      const double reach = p_.radius[i] + p_.radius[j];
+      const double distance2 = d.squaredNorm();
+      // Apart (no square root needed to tell), or centres coinciding (no normal).
+      const bool apart = !(distance2 < reach * reach) || distance2 <= 0.0;
+      const double distance = apart ? 0.0 : std::sqrt(distance2);
+      const double overlap = reach - distance;
+      if (apart || overlap <= 0.0) {
+        // A pair that did not touch at its last computation has its results and springs
+        // zero already (carried springs are marked, see deriveListArrays): most listed
+        // pairs stay apart, and rewriting them every step is memory traffic for nothing.
+        if (pair_overlap_[kk] != 0.0) {
+          shear_[kk].setZero();
+          rolling_[kk].setZero();
+          pair_result_[kk] = PairResult{};
+          if (Rolling) pair_rolling_moment_[kk].setZero();
+          pair_fn_[kk] = pair_overlap_[kk] = 0.0;
         }
         continue;
       }
-      const Vec3& normal = touch.normal;
-      const Vec3 arm = -p_.radius[i] * normal;
-      const Vec3 v_rel = p_.velocity[i] + p_.angular_velocity[i].cross(arm) - wall.velocity;
-      const ContactForce c = linearContact<Friction, Damping>(
-          normal, overlap, v_rel, mass_[i], wall_gn_[i], wp, dt, wall_shear_[slot]);
-      f += c.force;
-      if (Friction) t += arm.cross(c.force - c.fn * normal);
-      if (Rolling && wp.beta > 0.0) {
-        t += rollingMoment(normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
-                           wp.eta * wp.mu, dt, wall_rolling_[slot]);
+      const Vec3 normal = d / distance;  // from j to i
+      const Vec3 arm_i = -p_.radius[i] * normal, arm_j = p_.radius[j] * normal;
+      const Vec3 v_rel = (p_.velocity[i] + p_.angular_velocity[i].cross(arm_i)) -
+                         (p_.velocity[j] + p_.angular_velocity[j].cross(arm_j));
+      const double m_eff = pair_m_eff_[kk];
+      const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
+                                                              pair_gn_[kk], pp, dt, shear_[kk]);
+      PairResult result;
+      result.force = c.force;
+      Vec3 rolling_moment = Vec3::Zero();
+      if (Rolling && pp.beta > 0.0) {
+        const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
+        rolling_moment =
+            rollingMoment(normal, p_.angular_velocity[i] - p_.angular_velocity[j], r_eff, c.fn,
+                          pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
       }
-      wall_fn_[slot] = c.fn;
-      wall_overlap_[slot] = overlap;
-      wall_particle_force_[slot] = c.force;
+      // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
+      // Without friction there is no tangential force: the lever stays zero, as set.
+      if constexpr (Friction) result.lever = normal.cross(c.force - c.fn * normal);
+      if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
+      pair_overlap_[kk] = overlap;
+      if (keep) {
+        pair_result_[kk] = result;
+        pair_fn_[kk] = c.fn;
+      }
+      if (scatter) {
+        force_[i] += result.force;
+        if (Friction) torque_[i] -= p_.radius[i] * result.lever;
+        if (Rolling) torque_[i] += rolling_moment;
+        force_[j] -= result.force;
+        if (Friction) torque_[j] -= p_.radius[j] * result.lever;
+        if (Rolling) torque_[j] -= rolling_moment;
+      }
     }
-    force_[i] = f;
-    torque_[i] = t;
+  };
+  const ContactParameters& wp = settings_.wall;
+  const std::size_t walls = walls_.size();
+  // The particles [first, last): their pairs' forces gathered, their walls' added.
+  const auto particleRun = [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      Vec3 f = scatter   ? force_[i]
+               : Gravity ? Vec3(mass_[i] * settings_.gravity)
+                         : Vec3(Vec3::Zero());
+      Vec3 t = scatter ? torque_[i] : Vec3(Vec3::Zero());
+      // Fixed order: the pairs of i as listed (added above when scattering), then the walls.
+      for (std::int32_t e = scatter ? incidence_offset_[i + 1] : incidence_offset_[i];
+           e < incidence_offset_[i + 1]; ++e) {
+        // i is the pair's first particle (code k) or its second (~k), which takes the
+        // reaction. Adding (-1 x) is subtracting x, to the bit: no branch to mispredict.
+        const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
+        const auto k = static_cast<std::size_t>(code >= 0 ? code : ~code);
+        const double side = code >= 0 ? 1.0 : -1.0;
+        const PairResult& r = pair_result_[k];
+        f += side * r.force;
+        if (Friction) t -= p_.radius[i] * r.lever;
+        if (Rolling) t += side * pair_rolling_moment_[k];
+      }
+      for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
+        const auto slot = static_cast<std::size_t>(e);
+        const Wall& wall = walls_[wall_near_[slot]];
+        const WallTouch touch = touchWall(wall, p_.position[i], p_.radius[i]);
+        const double overlap = touch.overlap;
+        if (overlap <= 0.0) {
+          // Most particles touch no wall: their slots are zero already (cleared when they
+          // last let go; springs may come from a checkpoint), so only an opening contact is.
+          const bool springs = (Friction && wall_shear_[slot] != Vec3::Zero()) ||
+                               (Rolling && wall_rolling_[slot] != Vec3::Zero());
+          if (wall_overlap_[slot] != 0.0 || springs) {
+            wall_shear_[slot].setZero();
+            wall_rolling_[slot].setZero();
+            wall_fn_[slot] = wall_overlap_[slot] = 0.0;
+            wall_particle_force_[slot].setZero();
+          }
+          continue;
+        }
+        const Vec3& normal = touch.normal;
+        const Vec3 arm = -p_.radius[i] * normal;
+        const Vec3 v_rel = p_.velocity[i] + p_.angular_velocity[i].cross(arm) - wall.velocity;
+        const ContactForce c = linearContact<Friction, Damping>(
+            normal, overlap, v_rel, mass_[i], wall_gn_[i], wp, dt, wall_shear_[slot]);
+        f += c.force;
+        if (Friction) t += arm.cross(c.force - c.fn * normal);
+        if (Rolling && wp.beta > 0.0) {
+          t += rollingMoment(normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
+                             wp.eta * wp.mu, dt, wall_rolling_[slot]);
+        }
+        wall_fn_[slot] = c.fn;
+        wall_overlap_[slot] = overlap;
+        wall_particle_force_[slot] = c.force;
+      }
+      force_[i] = f;
+      torque_[i] = t;
+    }
+  };
+  if (n > kParallelFrom && !scatter) {
+    forEachThreadRun([&](std::size_t first,
+                         std::size_t last) { pairRun(firstPairOf(first), firstPairOf(last)); },
+                     particleRun);
+  } else {
+    pairRun(0, m);
+    particleRun(0, n);
   }
   // Wall totals: per chunk of particles (in internal order) then over the chunks in
   // order, so the sums are the same for any thread count; only touching slots add. A
@@ -572,12 +651,27 @@ void Simulation::setTimeStep(double dt) {
 StepStatus Simulation::step(std::int64_t count) {
   const double dt = settings_.dt;
   const std::size_t n = p_.size();
+  const bool parallel = n > kParallelFrom && omp_get_max_threads() > 1;
   for (std::int64_t s = 0; s < count; ++s) {
-#pragma omp parallel for schedule(static) if (n > kParallelFrom)
-    for (std::size_t i = 0; i < n; ++i) {
-      p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
-      p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
-      p_.position[i] += dt * p_.velocity[i];
+    // Each thread moves the particles it computes the forces of (forEachThreadRun):
+    // their data stays in its core's cache.
+    const auto kickAndDrift = [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i) {
+        p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
+        p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+        p_.position[i] += dt * p_.velocity[i];
+      }
+    };
+    const auto kick = [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i) {
+        p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
+        p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+      }
+    };
+    if (parallel) {
+      forEachThreadRun(kickAndDrift);
+    } else {
+      kickAndDrift(0, n);
     }
     wall_force_before_ = wall_force_;
     for (Wall& w : walls_) w.point += dt * w.velocity;
@@ -595,10 +689,10 @@ StepStatus Simulation::step(std::int64_t count) {
       wall_work_gross_ += std::abs(work);
     }
     driveServoWalls();
-#pragma omp parallel for schedule(static) if (n > kParallelFrom)
-    for (std::size_t i = 0; i < n; ++i) {
-      p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
-      p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+    if (parallel) {
+      forEachThreadRun(kick);
+    } else {
+      kick(0, n);
     }
     time_ += dt;
     ++steps_;

@@ -14,6 +14,7 @@
 
 #include "common/vec3.hpp"
 #include "dem/contact_parameters.hpp"
+#include "dem/thread_shares.hpp"
 #include "model/contact_set.hpp"
 #include "model/particle_set.hpp"
 
@@ -71,6 +72,10 @@ struct SimulationSettings {
   /// false: the force loop computes every feature whatever the scene uses (for checking
   /// that the specialised loops give the same results, and for measuring their gain).
   bool specialise = true;
+  /// true: the frictional, damped pair law runs eight pairs at a time with AVX-512 where
+  /// the processor has it (pair_kernel.hpp; the same bits as the scalar loop). false: the
+  /// scalar loop everywhere (for checking that, and for measuring the gain).
+  bool vector_pairs = true;
 };
 
 /// The features the contacts of `settings` use (all of them when specialise is false).
@@ -197,12 +202,21 @@ class Simulation {
   template <bool Friction, bool Damping, bool Rolling, bool Gravity>
   void computeForcesFor(bool keep_pair_results);
   bool needsRebuild() const;
+  // On several threads: each thread runs every phase (a callable taking a run of
+  // particles [first, last)) on its own run, the phases separated by barriers; the runs
+  // follow the threads' measured speeds (shares_).
+  template <typename... Phases>
+  void forEachThreadRun(Phases&&... phases);
+  // The first listed pair whose first particle is i or later (pairs_ is sorted by i).
+  std::int64_t firstPairOf(std::size_t i) const;
   void driveServoWalls();
 
   void orderByCell();
 
   SimulationSettings settings_;
   std::optional<double> made_particle_restitution_, made_wall_restitution_;  // as constructed
+  ThreadShares shares_;              // each thread's run of particles
+  bool use_pair_kernel_ = false;     // the AVX-512 pair law (pair_kernel.hpp) runs the pairs
   ContactFeatures features_;         // what the force loop computes, from settings_ and damping
   ParticleSet p_;                    // in cell order (memory locality), not id order
   std::vector<std::int32_t> id_of_;  // particle id of each internal index

@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "dem/contact_parameters.hpp"
+#include "dem/pair_kernel.hpp"
 #include "dem/rolling_resistance.hpp"
 #include "dem/simulation.hpp"
 #include "validation/analytic_setup.hpp"
@@ -51,6 +52,29 @@ CollidingLattice collidingLattice(std::uint64_t seed = 11, double speed = 0.5) {
            {Vec3(0, hi, 0), -Vec3::UnitY(), Vec3::Zero(), {}},
            {Vec3(0, 0, lo), Vec3::UnitZ(), Vec3::Zero(), {}},
            {Vec3(0, 0, top), -Vec3::UnitZ(), Vec3(0, 0, -0.05), {}}};
+  return c;
+}
+
+// 125 spheres of three sizes in a closed box, thrown about fast and spinning: contacts
+// with walls and particles open, slide, roll and part within a few hundred steps.
+CollidingLattice agitatedBox() {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  CollidingLattice c;
+  for (int k = 0; k < 125; ++k) {
+    c.particles.add(Vec3(k % 5 - 2, k / 5 % 5 - 2, k / 25 - 2) * 2.05e-3, 1e-3 - 1e-4 * (k % 3),
+                    kDensity, -1);
+    c.particles.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 2.0;
+    c.particles.angular_velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 500.0;
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double side : {-1.0, 1.0}) {
+      Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
+      point[axis] = side * 5.2e-3;
+      normal[axis] = -side;
+      c.box.push_back({point, normal, Vec3::Zero(), {}});
+    }
+  }
   return c;
 }
 
@@ -610,6 +634,7 @@ class TestDemContact : public QObject {
     QTest::addColumn<double>("g");
     QTest::newRow("frictionless, undamped") << 0.0 << 0.0 << 0.0 << 0.0 << 0.0;
     QTest::newRow("friction only") << 0.5 << 0.0 << 0.0 << 0.0 << 0.0;
+    QTest::newRow("friction, damped, no rolling") << 0.5 << 0.0 << 1.6e4 << 0.8e4 << 0.0;
     QTest::newRow("damped, no friction") << 0.0 << 0.12 << 1.6e4 << 0.8e4 << 0.0;
     QTest::newRow("friction and rolling, gravity") << 0.5 << 0.12 << 0.0 << 0.0 << -9.81;
     QTest::newRow("everything") << 0.5 << 0.12 << 1.6e4 << 0.8e4 << -9.81;
@@ -623,24 +648,7 @@ class TestDemContact : public QObject {
     QFETCH(double, gn);
     QFETCH(double, gt);
     QFETCH(double, g);
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    ParticleSet ps;
-    for (int k = 0; k < 125; ++k) {
-      ps.add(Vec3(k % 5 - 2, k / 5 % 5 - 2, k / 25 - 2) * 2.05e-3, 1e-3 - 1e-4 * (k % 3), kDensity,
-             -1);
-      ps.velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 2.0;
-      ps.angular_velocity.back() = Vec3(u(rng), u(rng), u(rng)) * 500.0;
-    }
-    std::vector<Wall> box;
-    for (int axis = 0; axis < 3; ++axis) {
-      for (double side : {-1.0, 1.0}) {
-        Vec3 point = Vec3::Zero(), normal = Vec3::Zero();
-        point[axis] = side * 5.2e-3;
-        normal[axis] = -side;
-        box.push_back({point, normal, Vec3::Zero(), {}});
-      }
-    }
+    const auto [ps, box] = agitatedBox();
     SimulationSettings s;
     s.particle.mu = s.wall.mu = mu;
     s.particle.beta = s.wall.beta = beta;
@@ -667,6 +675,52 @@ class TestDemContact : public QObject {
       QVERIFY(fast.state() == full.state());
     }
     QVERIFY2(seen > 100, qPrintable(QString::number(seen)));
+  }
+
+  void pairKernelMatchesScalarLaw_data() {
+    QTest::addColumn<double>("beta");
+    QTest::addColumn<bool>("tension");
+    QTest::newRow("no rolling") << 0.0 << false;
+    QTest::newRow("rolling") << 0.12 << false;
+    QTest::newRow("rolling, tension") << 0.12 << true;
+  }
+
+  void pairKernelMatchesScalarLaw() {
+    // The AVX-512 pair law (pair_kernel.hpp) against the scalar loop: the same bytes
+    // through contacts that open, stick, slide, roll against their cap and part, with
+    // walls; a lane that did one operation otherwise (a fused multiply-add, another
+    // association) shows here.
+    if (!pairKernelAvailable()) QSKIP("this processor has no AVX-512: only the scalar loop runs");
+    QFETCH(double, beta);
+    QFETCH(bool, tension);
+    const auto [ps, box] = agitatedBox();
+    SimulationSettings s;
+    s.particle.mu = s.wall.mu = 0.5;
+    s.particle.beta = s.wall.beta = beta;
+    s.particle.gn = s.wall.gn = 1.6e4;
+    s.particle.gt = s.wall.gt = 0.8e4;
+    s.particle.tension = s.wall.tension = tension;
+    s.dt = 1e-7;
+    s.vector_pairs = true;
+    Simulation vector(ps, box, s);
+    s.vector_pairs = false;
+    Simulation scalar(ps, box, s);
+    std::size_t seen = 0, sliding = 0, pulling = 0;
+    for (int block = 0; block < 400; ++block) {
+      QVERIFY(vector.step(10).ok);
+      QVERIFY(scalar.step(10).ok);
+      const std::vector<ContactRow> c = vector.contacts();
+      QVERIFY(c == scalar.contacts());
+      QVERIFY(vector.state() == scalar.state());
+      seen += c.size();
+      for (const ContactRow& row : c) {
+        if (row.ft >= 0.999 * 0.5 * std::abs(row.fn) && row.ft > 0.0) ++sliding;
+        if (row.fn < 0.0) ++pulling;
+      }
+    }
+    QVERIFY2(seen > 100 && sliding > 10,
+             qPrintable(QString("%1 contacts, %2 sliding").arg(seen).arg(sliding)));
+    if (tension) QVERIFY2(pulling > 0, "no contact pulled: the tension branch went unchecked");
   }
 
   void memoryAccountsForParticlesAndWallSlots() {

@@ -1,0 +1,192 @@
+// Compiled with -mavx512f -mavx512dq -ffp-contract=off (core/CMakeLists.txt): only
+// intrinsics and plain types here, see pair_kernel.hpp.
+#include <immintrin.h>
+
+#include "dem/pair_kernel.hpp"
+
+namespace soilfabric::dem {
+
+namespace {
+
+struct V3 {
+  __m512d x, y, z;
+};
+
+// Each helper keeps the association of the scalar law's Eigen expressions:
+// a.dot(b) = (ax bx + ay by) + az bz, a.cross(b) per component as Eigen writes it.
+inline __m512d dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+inline V3 cross(const V3& a, const V3& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(__m512d s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+inline V3 blend(__mmask8 take_b, const V3& a, const V3& b) {
+  return {_mm512_mask_blend_pd(take_b, a.x, b.x), _mm512_mask_blend_pd(take_b, a.y, b.y),
+          _mm512_mask_blend_pd(take_b, a.z, b.z)};
+}
+inline V3 zeroUnless(__mmask8 keep, const V3& a) {
+  return {_mm512_maskz_mov_pd(keep, a.x), _mm512_maskz_mov_pd(keep, a.y),
+          _mm512_maskz_mov_pd(keep, a.z)};
+}
+// A vector of three doubles per item at base + 3 * index.
+inline V3 gather3(const double* base, __m256i index3) {
+  return {_mm512_i32gather_pd(index3, base, 8), _mm512_i32gather_pd(index3, base + 1, 8),
+          _mm512_i32gather_pd(index3, base + 2, 8)};
+}
+inline void scatter(double* base, __mmask8 m, __m256i index, __m512d v) {
+  _mm512_mask_i32scatter_pd(base, m, index, v, 8);
+}
+
+// Spring kept in the tangent plane at its length, as rotateIntoPlane does it in the
+// scalar law (the tangential and the rolling spring alike).
+inline V3 keepInPlane(V3 s, const V3& n) {
+  const __m512d length2 = dot(s, s);
+  s = s - dot(s, n) * n;
+  const __m512d projected2 = dot(s, s);
+  const __mmask8 tilted = _mm512_cmp_pd_mask(projected2, _mm512_setzero_pd(), _CMP_GT_OQ);
+  return blend(tilted, s, _mm512_sqrt_pd(length2 / projected2) * s);
+}
+
+template <bool Rolling>
+void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
+  const __m256i lane3 = _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21);
+  const __m256i lane6 = _mm256_setr_epi32(0, 6, 12, 18, 24, 30, 36, 42);
+  const __m512i split = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 1, 3, 5, 7, 9, 11, 13, 15);
+  const __m512d zero = _mm512_setzero_pd();
+  const __m512d kn = _mm512_set1_pd(a.kn), kt = _mm512_set1_pd(a.kt), mu = _mm512_set1_pd(a.mu),
+                dt = _mm512_set1_pd(a.dt), minus_kt = _mm512_set1_pd(-a.kt),
+                minus_gt = _mm512_set1_pd(-a.gt);
+  for (std::int64_t k = begin; k < end; k += 8) {
+    const std::int64_t left = end - k;
+    const __mmask8 tail = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1u);
+    const __mmask16 tail16 = left >= 8 ? __mmask16(0xFFFF) : __mmask16((1u << (2 * left)) - 1u);
+    // Lanes past the end read particle 0: valid memory, and never stored.
+    const __m512i ij =
+        _mm512_permutexvar_epi32(split, _mm512_maskz_loadu_epi32(tail16, a.pairs + 2 * k));
+    const __m256i i = _mm512_castsi512_si256(ij), j = _mm512_extracti64x4_epi64(ij, 1);
+    const __m256i i3 = _mm256_add_epi32(_mm256_add_epi32(i, i), i),
+                  j3 = _mm256_add_epi32(_mm256_add_epi32(j, j), j);
+    const V3 d = gather3(a.position, i3) - gather3(a.position, j3);
+    const __m512d ri = _mm512_i32gather_pd(i, a.radius, 8),
+                  rj = _mm512_i32gather_pd(j, a.radius, 8);
+    const __m512d reach = ri + rj;
+    const __m512d distance2 = dot(d, d);
+    // Touching: distance2 < reach^2, distance2 > 0 and overlap > 0, as the scalar loop
+    // tells "apart" (unordered comparisons count as apart there too).
+    __mmask8 touch = _mm512_cmp_pd_mask(distance2, reach * reach, _CMP_LT_OQ) &
+                     _mm512_cmp_pd_mask(distance2, zero, _CMP_NLE_UQ) & tail;
+    const __m512d distance = _mm512_sqrt_pd(distance2);
+    const __m512d overlap = reach - distance;
+    touch &= _mm512_cmp_pd_mask(overlap, zero, _CMP_NLE_UQ);
+    const __m512d old_overlap = _mm512_maskz_loadu_pd(tail, a.overlap + k);
+    // Apart pairs that touched at their last computation are cleared; the others are zero.
+    const __mmask8 clear = ~touch & _mm512_cmp_pd_mask(old_overlap, zero, _CMP_NEQ_UQ) & tail;
+    const __mmask8 write = touch | clear;
+    if (write == 0) continue;
+    const __m256i pair3 = lane3;
+    double* shear = a.shear + 3 * k;
+    double* result = a.result + 6 * k;
+    if (touch == 0) {
+      for (int c = 0; c < 3; ++c) scatter(shear + c, clear, pair3, zero);
+      for (int c = 0; c < 3; ++c) scatter(a.rolling_spring + 3 * k + c, clear, pair3, zero);
+      for (int c = 0; c < 6; ++c) scatter(result + c, clear, lane6, zero);
+      if (Rolling) {
+        for (int c = 0; c < 3; ++c) scatter(a.rolling_moment + 3 * k + c, clear, pair3, zero);
+      }
+      _mm512_mask_storeu_pd(a.overlap + k, clear, zero);
+      _mm512_mask_storeu_pd(a.fn + k, clear, zero);
+      continue;
+    }
+    const V3 n = {d.x / distance, d.y / distance, d.z / distance};
+    const V3 arm_i = (-ri) * n, arm_j = rj * n;
+    const V3 v_rel = (gather3(a.velocity, i3) + cross(gather3(a.spin, i3), arm_i)) -
+                     (gather3(a.velocity, j3) + cross(gather3(a.spin, j3), arm_j));
+    const __m512d m_eff = _mm512_maskz_loadu_pd(tail, a.m_eff + k),
+                  gn = _mm512_maskz_loadu_pd(tail, a.gn + k);
+    const __m512d vn = dot(v_rel, n);
+    __m512d fn = kn * overlap;
+    fn = fn - gn * m_eff * vn;
+    if (!a.tension) fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
+    const V3 vt = v_rel - vn * n;
+    V3 s = {_mm512_mask_i32gather_pd(zero, tail, lane3, shear, 8),
+            _mm512_mask_i32gather_pd(zero, tail, lane3, shear + 1, 8),
+            _mm512_mask_i32gather_pd(zero, tail, lane3, shear + 2, 8)};
+    s = keepInPlane(s, n) + dt * vt;
+    const V3 damping = (minus_gt * m_eff) * vt;
+    V3 ft = minus_kt * s + damping;
+    const __m512d cap = mu * _mm512_abs_pd(fn);
+    const __m512d magnitude2 = dot(ft, ft);
+    const __mmask8 sliding = _mm512_cmp_pd_mask(magnitude2, cap * cap, _CMP_GT_OQ);
+    if (sliding != 0) {
+      ft = blend(sliding, ft, (cap / _mm512_sqrt_pd(magnitude2)) * ft);
+      if (a.kt > 0.0) {
+        const V3 back = ft - damping;
+        s = blend(sliding, s, {-back.x / kt, -back.y / kt, -back.z / kt});
+      }
+    }
+    const V3 force = fn * n + ft;
+    const V3 lever = cross(n, force - fn * n);
+    double* rolling = a.rolling_spring + 3 * k;
+    if (Rolling) {
+      // rollingMoment (rolling_resistance.hpp), lane by lane.
+      V3 moment = {zero, zero, zero};
+      if (a.rolling_active) {
+        const __m512d r_eff = ri * rj / reach;
+        const V3 spin_rel = gather3(a.spin, i3) - gather3(a.spin, j3);
+        V3 q = {_mm512_mask_i32gather_pd(zero, tail, lane3, rolling, 8),
+                _mm512_mask_i32gather_pd(zero, tail, lane3, rolling + 1, 8),
+                _mm512_mask_i32gather_pd(zero, tail, lane3, rolling + 2, 8)};
+        const V3 turn = cross(spin_rel, n);
+        q = keepInPlane(q, n) + V3{r_eff * turn.x * dt, r_eff * turn.y * dt, r_eff * turn.z * dt};
+        const __m512d kr = _mm512_set1_pd(a.kr);
+        const __m512d rolling_cap = _mm512_set1_pd(a.eta_mu) * _mm512_abs_pd(fn);
+        const __m512d force2 = kr * kr * dot(q, q);
+        const __mmask8 capped = _mm512_cmp_pd_mask(force2, rolling_cap * rolling_cap, _CMP_GT_OQ);
+        if (capped != 0) q = blend(capped, q, (rolling_cap / _mm512_sqrt_pd(force2)) * q);
+        moment = (_mm512_set1_pd(-a.kr) * r_eff) * cross(n, q);
+        const V3 q_out = zeroUnless(touch, q);
+        scatter(rolling, write, pair3, q_out.x);
+        scatter(rolling + 1, write, pair3, q_out.y);
+        scatter(rolling + 2, write, pair3, q_out.z);
+      }
+      const V3 moment_out = zeroUnless(touch, moment);
+      double* rolling_moment = a.rolling_moment + 3 * k;
+      scatter(rolling_moment, write, pair3, moment_out.x);
+      scatter(rolling_moment + 1, write, pair3, moment_out.y);
+      scatter(rolling_moment + 2, write, pair3, moment_out.z);
+    }
+    const V3 s_out = zeroUnless(touch, s), force_out = zeroUnless(touch, force),
+             lever_out = zeroUnless(touch, lever);
+    if (clear != 0 && !(Rolling && a.rolling_active)) {
+      for (int c = 0; c < 3; ++c) scatter(rolling + c, clear, pair3, zero);
+    }
+    scatter(shear, write, pair3, s_out.x);
+    scatter(shear + 1, write, pair3, s_out.y);
+    scatter(shear + 2, write, pair3, s_out.z);
+    scatter(result, write, lane6, force_out.x);
+    scatter(result + 1, write, lane6, force_out.y);
+    scatter(result + 2, write, lane6, force_out.z);
+    scatter(result + 3, write, lane6, lever_out.x);
+    scatter(result + 4, write, lane6, lever_out.y);
+    scatter(result + 5, write, lane6, lever_out.z);
+    _mm512_mask_storeu_pd(a.overlap + k, write, _mm512_maskz_mov_pd(touch, overlap));
+    _mm512_mask_storeu_pd(a.fn + k, write, _mm512_maskz_mov_pd(touch, fn));
+  }
+}
+
+}  // namespace
+
+bool pairKernelAvailable() {
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+}
+
+void pairKernel(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
+  if (a.rolling) {
+    run<true>(a, begin, end);
+  } else {
+    run<false>(a, begin, end);
+  }
+}
+
+}  // namespace soilfabric::dem
