@@ -84,15 +84,14 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
     const __mmask8 clear = ~touch & _mm512_cmp_pd_mask(old_overlap, zero, _CMP_NEQ_UQ) & tail;
     const __mmask8 write = touch | clear;
     if (write == 0) continue;
-    const __m256i pair3 = lane3;
     double* shear = a.shear + 3 * k;
     double* result = a.result + 6 * k;
     if (touch == 0) {
-      for (int c = 0; c < 3; ++c) scatter(shear + c, clear, pair3, zero);
-      for (int c = 0; c < 3; ++c) scatter(a.rolling_spring + 3 * k + c, clear, pair3, zero);
+      for (int c = 0; c < 3; ++c) scatter(shear + c, clear, lane3, zero);
+      for (int c = 0; c < 3; ++c) scatter(a.rolling_spring + 3 * k + c, clear, lane3, zero);
       for (int c = 0; c < 6; ++c) scatter(result + c, clear, lane6, zero);
       if (Rolling) {
-        for (int c = 0; c < 3; ++c) scatter(a.rolling_moment + 3 * k + c, clear, pair3, zero);
+        for (int c = 0; c < 3; ++c) scatter(a.rolling_moment + 3 * k + c, clear, lane3, zero);
       }
       _mm512_mask_storeu_pd(a.overlap + k, clear, zero);
       _mm512_mask_storeu_pd(a.fn + k, clear, zero);
@@ -146,24 +145,24 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
         if (capped != 0) q = blend(capped, q, (rolling_cap / _mm512_sqrt_pd(force2)) * q);
         moment = (_mm512_set1_pd(-a.kr) * r_eff) * cross(n, q);
         const V3 q_out = zeroUnless(touch, q);
-        scatter(rolling, write, pair3, q_out.x);
-        scatter(rolling + 1, write, pair3, q_out.y);
-        scatter(rolling + 2, write, pair3, q_out.z);
+        scatter(rolling, write, lane3, q_out.x);
+        scatter(rolling + 1, write, lane3, q_out.y);
+        scatter(rolling + 2, write, lane3, q_out.z);
       }
       const V3 moment_out = zeroUnless(touch, moment);
       double* rolling_moment = a.rolling_moment + 3 * k;
-      scatter(rolling_moment, write, pair3, moment_out.x);
-      scatter(rolling_moment + 1, write, pair3, moment_out.y);
-      scatter(rolling_moment + 2, write, pair3, moment_out.z);
+      scatter(rolling_moment, write, lane3, moment_out.x);
+      scatter(rolling_moment + 1, write, lane3, moment_out.y);
+      scatter(rolling_moment + 2, write, lane3, moment_out.z);
     }
     const V3 s_out = zeroUnless(touch, s), force_out = zeroUnless(touch, force),
              lever_out = zeroUnless(touch, lever);
     if (clear != 0 && !(Rolling && a.rolling_active)) {
-      for (int c = 0; c < 3; ++c) scatter(rolling + c, clear, pair3, zero);
+      for (int c = 0; c < 3; ++c) scatter(rolling + c, clear, lane3, zero);
     }
-    scatter(shear, write, pair3, s_out.x);
-    scatter(shear + 1, write, pair3, s_out.y);
-    scatter(shear + 2, write, pair3, s_out.z);
+    scatter(shear, write, lane3, s_out.x);
+    scatter(shear + 1, write, lane3, s_out.y);
+    scatter(shear + 2, write, lane3, s_out.z);
     scatter(result, write, lane6, force_out.x);
     scatter(result + 1, write, lane6, force_out.y);
     scatter(result + 2, write, lane6, force_out.z);

@@ -393,13 +393,14 @@ void Simulation::computeForces(bool keep_pair_results) {
 
 template <typename... Phases>
 void Simulation::forEachThreadRun(Phases&&... phases) {
-  shares_.use(omp_get_max_threads());
+  const int team = omp_get_max_threads();
+  shares_.use(team);
   const std::size_t n = p_.size();
-#pragma omp parallel
+#pragma omp parallel num_threads(team)
   {
     const int t = omp_get_thread_num(), threads = omp_get_num_threads();
     // A smaller team than planned (nested, limited) splits evenly and measures nothing.
-    const bool planned = threads == omp_get_max_threads();
+    const bool planned = threads == team;
     const std::size_t first = planned ? shares_.bound(t, n) : n * t / threads,
                       last = planned ? shares_.bound(t + 1, n) : n * (t + 1) / threads;
     double busy = 0.0;
