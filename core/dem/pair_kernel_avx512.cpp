@@ -48,6 +48,48 @@ inline V3 keepInPlane(V3 s, const V3& n) {
   return blend(tilted, s, _mm512_sqrt_pd(length2 / projected2) * s);
 }
 
+// One thread: each touching pair's force and torques added to both particles, lane by
+// lane in list order, as the scalar loop adds them (f_i += F, t_i -= r_i L, t_i += M,
+// f_j -= F, t_j -= r_j L, t_j -= M), instead of storing them for a gather.
+template <bool Rolling>
+inline void addToParticles(const PairKernelArrays& a, __mmask8 touch, __m256i i, __m256i j,
+                           const V3& force, const V3& lever, const V3& moment) {
+  alignas(64) double f[3][8], l[3][8], m[3][8];
+  alignas(32) std::int32_t first[8], second[8];
+  _mm512_store_pd(f[0], force.x);
+  _mm512_store_pd(f[1], force.y);
+  _mm512_store_pd(f[2], force.z);
+  _mm512_store_pd(l[0], lever.x);
+  _mm512_store_pd(l[1], lever.y);
+  _mm512_store_pd(l[2], lever.z);
+  if (Rolling) {
+    _mm512_store_pd(m[0], moment.x);
+    _mm512_store_pd(m[1], moment.y);
+    _mm512_store_pd(m[2], moment.z);
+  }
+  _mm256_store_si256(reinterpret_cast<__m256i*>(first), i);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(second), j);
+  for (int lane = 0; lane < 8; ++lane) {
+    if (((touch >> lane) & 1u) == 0) continue;
+    const std::int64_t pi = first[lane], pj = second[lane];
+    double* fi = a.force + 3 * pi;
+    double* ti = a.torque + 3 * pi;
+    double* fj = a.force + 3 * pj;
+    double* tj = a.torque + 3 * pj;
+    const double ri = a.radius[pi], rj = a.radius[pj];
+    for (int c = 0; c < 3; ++c) fi[c] += f[c][lane];
+    for (int c = 0; c < 3; ++c) ti[c] -= ri * l[c][lane];
+    if (Rolling) {
+      for (int c = 0; c < 3; ++c) ti[c] += m[c][lane];
+    }
+    for (int c = 0; c < 3; ++c) fj[c] -= f[c][lane];
+    for (int c = 0; c < 3; ++c) tj[c] -= rj * l[c][lane];
+    if (Rolling) {
+      for (int c = 0; c < 3; ++c) tj[c] -= m[c][lane];
+    }
+  }
+}
+
 template <bool Rolling>
 void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
   const __m256i lane3 = _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21);
@@ -127,9 +169,9 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
     const V3 force = fn * n + ft;
     const V3 lever = cross(n, force - fn * n);
     double* rolling = a.rolling_spring + 3 * k;
+    V3 moment = {zero, zero, zero};
     if (Rolling) {
       // rollingMoment (rolling_resistance.hpp), lane by lane.
-      V3 moment = {zero, zero, zero};
       if (a.rolling_active) {
         const __m512d r_eff = ri * rj / reach;
         const V3 spin_rel = gather3(a.spin, i3) - gather3(a.spin, j3);
@@ -155,6 +197,7 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
       scatter(rolling_moment + 1, write, lane3, moment_out.y);
       scatter(rolling_moment + 2, write, lane3, moment_out.z);
     }
+    if (a.force != nullptr) addToParticles<Rolling>(a, touch, i, j, force, lever, moment);
     const V3 s_out = zeroUnless(touch, s), force_out = zeroUnless(touch, force),
              lever_out = zeroUnless(touch, lever);
     if (clear != 0 && !(Rolling && a.rolling_active)) {
@@ -163,14 +206,18 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
     scatter(shear, write, lane3, s_out.x);
     scatter(shear + 1, write, lane3, s_out.y);
     scatter(shear + 2, write, lane3, s_out.z);
-    scatter(result, write, lane6, force_out.x);
-    scatter(result + 1, write, lane6, force_out.y);
-    scatter(result + 2, write, lane6, force_out.z);
-    scatter(result + 3, write, lane6, lever_out.x);
-    scatter(result + 4, write, lane6, lever_out.y);
-    scatter(result + 5, write, lane6, lever_out.z);
+    // Results (and normal forces) of touching pairs only when kept; zeros for parted ones.
+    const __mmask8 result_write = a.keep ? write : clear;
+    if (result_write != 0) {
+      scatter(result, result_write, lane6, force_out.x);
+      scatter(result + 1, result_write, lane6, force_out.y);
+      scatter(result + 2, result_write, lane6, force_out.z);
+      scatter(result + 3, result_write, lane6, lever_out.x);
+      scatter(result + 4, result_write, lane6, lever_out.y);
+      scatter(result + 5, result_write, lane6, lever_out.z);
+      _mm512_mask_storeu_pd(a.fn + k, result_write, _mm512_maskz_mov_pd(touch, fn));
+    }
     _mm512_mask_storeu_pd(a.overlap + k, write, _mm512_maskz_mov_pd(touch, overlap));
-    _mm512_mask_storeu_pd(a.fn + k, write, _mm512_maskz_mov_pd(touch, fn));
   }
 }
 

@@ -438,7 +438,7 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
   // list order, the order in which the gather visits a particle's pairs, so the sums are
   // bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
   const bool kernel = Friction && Damping && use_pair_kernel_;
-  const bool scatter = !kernel && (n <= kParallelFrom || omp_get_max_threads() == 1);
+  const bool scatter = n <= kParallelFrom || omp_get_max_threads() == 1;
   const bool keep = !scatter || keep_pair_results;
   if (scatter) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -464,6 +464,8 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
                                 .fn = pair_fn_.data(),
                                 .result = doubles(pair_result_),
                                 .rolling_moment = doubles(pair_rolling_moment_),
+                                .force = scatter ? doubles(force_) : nullptr,
+                                .torque = scatter ? doubles(torque_) : nullptr,
                                 .kn = pp.kn,
                                 .kt = pp.kt,
                                 .gt = pp.gt,
@@ -472,6 +474,7 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
                                 .kr = pp.beta * pp.kt,
                                 .eta_mu = pp.eta * pp.mu,
                                 .tension = pp.tension,
+                                .keep = keep,
                                 .rolling = Rolling,
                                 .rolling_active = Rolling && pp.beta > 0.0};
   // The pairs [first, last): their forces, springs and (when kept) results.
@@ -480,12 +483,28 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
       pairKernel(arrays, first, last);
       return;
     }
+    // Plain pointers: the stores to forces and springs cannot then be taken to move the
+    // arrays the loop reads (through this), so their addresses stay in registers.
+    const Pair* pairs = pairs_.data();
+    const Vec3 *position = p_.position.data(), *velocity = p_.velocity.data(),
+               *spin = p_.angular_velocity.data();
+    const double *radius = p_.radius.data(), *pair_m_eff = pair_m_eff_.data(),
+                 *pair_gn = pair_gn_.data();
+    Vec3 *force = force_.data(), *torque = torque_.data(), *shear = shear_.data(),
+         *rolling = rolling_.data(), *moments = pair_rolling_moment_.data();
+    double *pair_overlap = pair_overlap_.data(), *pair_fn = pair_fn_.data();
+    PairResult* results = pair_result_.data();
+    // Local copies for the same reason: a store through a double* could otherwise be
+    // the law's stiffness or the step.
+    const ContactParameters law = pp;
+    const double step = dt;
+    const bool add_both = scatter, store = keep;
     for (std::int64_t k = first; k < last; ++k) {
       const auto kk = static_cast<std::size_t>(k);
-      const auto i = static_cast<std::size_t>(pairs_[kk].i),
-                 j = static_cast<std::size_t>(pairs_[kk].j);
-      const Vec3 d = p_.position[i] - p_.position[j];
-      const double reach = p_.radius[i] + p_.radius[j];
+      const auto i = static_cast<std::size_t>(pairs[kk].i),
+                 j = static_cast<std::size_t>(pairs[kk].j);
+      const Vec3 d = position[i] - position[j];
+      const double reach = radius[i] + radius[j];
       const double distance2 = d.squaredNorm();
       // Apart (no square root needed to tell), or centres coinciding (no normal).
       const bool apart = !(distance2 < reach * reach) || distance2 <= 0.0;
@@ -495,47 +514,46 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
         // A pair that did not touch at its last computation has its results and springs
         // zero already (carried springs are marked, see deriveListArrays): most listed
         // pairs stay apart, and rewriting them every step is memory traffic for nothing.
-        if (pair_overlap_[kk] != 0.0) {
-          shear_[kk].setZero();
-          rolling_[kk].setZero();
-          pair_result_[kk] = PairResult{};
-          if (Rolling) pair_rolling_moment_[kk].setZero();
-          pair_fn_[kk] = pair_overlap_[kk] = 0.0;
+        if (pair_overlap[kk] != 0.0) {
+          shear[kk].setZero();
+          rolling[kk].setZero();
+          results[kk] = PairResult{};
+          if (Rolling) moments[kk].setZero();
+          pair_fn[kk] = pair_overlap[kk] = 0.0;
         }
         continue;
       }
       const Vec3 normal = d / distance;  // from j to i
-      const Vec3 arm_i = -p_.radius[i] * normal, arm_j = p_.radius[j] * normal;
-      const Vec3 v_rel = (p_.velocity[i] + p_.angular_velocity[i].cross(arm_i)) -
-                         (p_.velocity[j] + p_.angular_velocity[j].cross(arm_j));
-      const double m_eff = pair_m_eff_[kk];
+      const Vec3 arm_i = -radius[i] * normal, arm_j = radius[j] * normal;
+      const Vec3 v_rel =
+          (velocity[i] + spin[i].cross(arm_i)) - (velocity[j] + spin[j].cross(arm_j));
+      const double m_eff = pair_m_eff[kk];
       const ContactForce c = linearContact<Friction, Damping>(normal, overlap, v_rel, m_eff,
-                                                              pair_gn_[kk], pp, dt, shear_[kk]);
+                                                              pair_gn[kk], law, step, shear[kk]);
       PairResult result;
       result.force = c.force;
       Vec3 rolling_moment = Vec3::Zero();
-      if (Rolling && pp.beta > 0.0) {
-        const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
-        rolling_moment =
-            rollingMoment(normal, p_.angular_velocity[i] - p_.angular_velocity[j], r_eff, c.fn,
-                          pp.beta * pp.kt, pp.eta * pp.mu, dt, rolling_[kk]);
+      if (Rolling && law.beta > 0.0) {
+        const double r_eff = radius[i] * radius[j] / (radius[i] + radius[j]);
+        rolling_moment = rollingMoment(normal, spin[i] - spin[j], r_eff, c.fn, law.beta * law.kt,
+                                       law.eta * law.mu, step, rolling[kk]);
       }
       // Both torques from one vector: arm_i x t = -r_i (n x t), arm_j x (-t) = -r_j (n x t).
       // Without friction there is no tangential force: the lever stays zero, as set.
       if constexpr (Friction) result.lever = normal.cross(c.force - c.fn * normal);
-      if (Rolling) pair_rolling_moment_[kk] = rolling_moment;
-      pair_overlap_[kk] = overlap;
-      if (keep) {
-        pair_result_[kk] = result;
-        pair_fn_[kk] = c.fn;
+      if (Rolling) moments[kk] = rolling_moment;
+      pair_overlap[kk] = overlap;
+      if (store) {
+        results[kk] = result;
+        pair_fn[kk] = c.fn;
       }
-      if (scatter) {
-        force_[i] += result.force;
-        if (Friction) torque_[i] -= p_.radius[i] * result.lever;
-        if (Rolling) torque_[i] += rolling_moment;
-        force_[j] -= result.force;
-        if (Friction) torque_[j] -= p_.radius[j] * result.lever;
-        if (Rolling) torque_[j] -= rolling_moment;
+      if (add_both) {
+        force[i] += result.force;
+        if (Friction) torque[i] -= radius[i] * result.lever;
+        if (Rolling) torque[i] += rolling_moment;
+        force[j] -= result.force;
+        if (Friction) torque[j] -= radius[j] * result.lever;
+        if (Rolling) torque[j] -= rolling_moment;
       }
     }
   };
