@@ -434,9 +434,9 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
   const ContactParameters& pp = settings_.particle;
   const auto m = static_cast<std::int64_t>(pairs_.size());
   // On one thread the pair loop (scalar, or the AVX-512 kernel) adds each pair's force to
-  // both particles at once (Newton's third law), which saves the particle loop's gather. The pairs are taken in
-  // list order, the order in which the gather visits a particle's pairs, so the sums are
-  // bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
+  // both particles at once (Newton's third law), which saves the particle loop's gather. The pairs
+  // are taken in list order, the order in which the gather visits a particle's pairs, so the sums
+  // are bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
   const bool kernel = Friction && Damping && use_pair_kernel_;
   const bool scatter = n <= kParallelFrom || omp_get_max_threads() == 1;
   const bool keep = !scatter || keep_pair_results;
