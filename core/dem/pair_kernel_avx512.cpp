@@ -38,8 +38,8 @@ inline void scatter(double* base, __mmask8 m, __m256i index, __m512d v) {
   _mm512_mask_i32scatter_pd(base, m, index, v, 8);
 }
 
-// Spring kept in the tangent plane at its length, as rotateIntoPlane does it in the
-// scalar law (the tangential and the rolling spring alike).
+// Spring kept in the tangent plane at its length, as linearContact (simulation.cpp) and
+// rollingMoment (rolling_resistance.hpp) keep the tangential and the rolling spring.
 inline V3 keepInPlane(V3 s, const V3& n) {
   const __m512d length2 = dot(s, s);
   s = s - dot(s, n) * n;
