@@ -38,6 +38,50 @@ inline void scatter(double* base, __mmask8 m, __m256i index, __m512d v) {
   _mm512_mask_i32scatter_pd(base, m, index, v, 8);
 }
 
+// Eight consecutive vectors of three doubles (the pairs' springs) as three registers, and
+// back: contiguous loads and stores with in-register shuffles, instead of gathers and
+// scatters. `count` (1-8) vectors are read or written, the rest of the lanes zero.
+struct Span3 {
+  __mmask8 m0, m1, m2;  // the doubles 0-7, 8-15, 16-23 of the span that exist
+  explicit Span3(std::int64_t count) {
+    const int total = 3 * static_cast<int>(count < 8 ? count : 8);
+    const auto part = [total](int from) {
+      const int n = total - from;
+      return n >= 8 ? __mmask8(0xFF) : n <= 0 ? __mmask8(0) : __mmask8((1u << n) - 1u);
+    };
+    m0 = part(0);
+    m1 = part(8);
+    m2 = part(16);
+  }
+};
+inline V3 load3(const double* p, const Span3& span) {
+  const __m512d r0 = _mm512_maskz_loadu_pd(span.m0, p), r1 = _mm512_maskz_loadu_pd(span.m1, p + 8),
+                r2 = _mm512_maskz_loadu_pd(span.m2, p + 16);
+  const auto pick = [&](__m512i first, __m512i second) {
+    return _mm512_permutex2var_pd(_mm512_permutex2var_pd(r0, first, r1), second, r2);
+  };
+  return {pick(_mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0),
+               _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13)),
+          pick(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0),
+               _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14)),
+          pick(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0),
+               _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15))};
+}
+inline void store3(double* p, const Span3& span, const V3& v) {
+  const auto put = [&](__m512i xy, __m512i with_z) {
+    return _mm512_permutex2var_pd(_mm512_permutex2var_pd(v.x, xy, v.y), with_z, v.z);
+  };
+  _mm512_mask_storeu_pd(
+      p, span.m0,
+      put(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7)));
+  _mm512_mask_storeu_pd(p + 8, span.m1,
+                        put(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5),
+                            _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7)));
+  _mm512_mask_storeu_pd(p + 16, span.m2,
+                        put(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0),
+                            _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15)));
+}
+
 // Spring kept in the tangent plane at its length, as linearContact (simulation.cpp) and
 // rollingMoment (rolling_resistance.hpp) keep the tangential and the rolling spring.
 inline V3 keepInPlane(V3 s, const V3& n) {
@@ -150,9 +194,9 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
     fn = fn - gn * m_eff * vn;
     if (!a.tension) fn = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(fn, zero, _CMP_LT_OQ), fn, zero);
     const V3 vt = v_rel - vn * n;
-    V3 s = {_mm512_mask_i32gather_pd(zero, tail, lane3, shear, 8),
-            _mm512_mask_i32gather_pd(zero, tail, lane3, shear + 1, 8),
-            _mm512_mask_i32gather_pd(zero, tail, lane3, shear + 2, 8)};
+    const Span3 span(left);
+    const V3 s_old = load3(shear, span);
+    V3 s = s_old;
     s = keepInPlane(s, n) + dt * vt;
     const V3 damping = (minus_gt * m_eff) * vt;
     V3 ft = minus_kt * s + damping;
@@ -175,9 +219,8 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
       if (a.rolling_active) {
         const __m512d r_eff = ri * rj / reach;
         const V3 spin_rel = gather3(a.spin, i3) - gather3(a.spin, j3);
-        V3 q = {_mm512_mask_i32gather_pd(zero, tail, lane3, rolling, 8),
-                _mm512_mask_i32gather_pd(zero, tail, lane3, rolling + 1, 8),
-                _mm512_mask_i32gather_pd(zero, tail, lane3, rolling + 2, 8)};
+        const V3 q_old = load3(rolling, span);
+        V3 q = q_old;
         const V3 turn = cross(spin_rel, n);
         q = keepInPlane(q, n) + V3{r_eff * turn.x * dt, r_eff * turn.y * dt, r_eff * turn.z * dt};
         const __m512d kr = _mm512_set1_pd(a.kr);
@@ -187,9 +230,7 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
         if (capped != 0) q = blend(capped, q, (rolling_cap / _mm512_sqrt_pd(force2)) * q);
         moment = (_mm512_set1_pd(-a.kr) * r_eff) * cross(n, q);
         const V3 q_out = zeroUnless(touch, q);
-        scatter(rolling, write, lane3, q_out.x);
-        scatter(rolling + 1, write, lane3, q_out.y);
-        scatter(rolling + 2, write, lane3, q_out.z);
+        store3(rolling, span, blend(write, q_old, q_out));
       }
       const V3 moment_out = zeroUnless(touch, moment);
       double* rolling_moment = a.rolling_moment + 3 * k;
@@ -203,9 +244,7 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
     if (clear != 0 && !(Rolling && a.rolling_active)) {
       for (int c = 0; c < 3; ++c) scatter(rolling + c, clear, lane3, zero);
     }
-    scatter(shear, write, lane3, s_out.x);
-    scatter(shear + 1, write, lane3, s_out.y);
-    scatter(shear + 2, write, lane3, s_out.z);
+    store3(shear, span, blend(write, s_old, s_out));
     // Results (and normal forces) of touching pairs only when kept; zeros for parted ones.
     const __mmask8 result_write = a.keep ? write : clear;
     if (result_write != 0) {
