@@ -632,7 +632,7 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
   wall_partial_.assign(chunks * walls, WallTotals{});
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::size_t c = 0; c < chunks; ++c) {
-    WallTotals* totals = &wall_partial_[c * walls];
+    WallTotals* totals = wall_partial_.data() + c * walls;  // no walls: an empty array
     const auto first = static_cast<std::size_t>(wall_near_offset_[c * kChunk]);
     const auto end = static_cast<std::size_t>(wall_near_offset_[std::min(n, (c + 1) * kChunk)]);
     for (std::size_t slot = first; slot < end; ++slot) {
