@@ -29,6 +29,7 @@ add_library(soilfabric_core STATIC
   dem/scene_settings.cpp
   dem/container_walls.cpp
   dem/simulation.cpp
+  dem/simulation_forces.cpp
   dem/simulation_lists.cpp
   dem/simulation_relaxation.cpp
   dem/equilibrium.cpp

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Internals shared by the Simulation's source files (simulation.cpp: forces and steps;
-/// simulation_lists.cpp: the neighbour and wall lists): when loops go parallel, and the
+/// Internals shared by the Simulation's source files (simulation.cpp: set-up, steps and
+/// state; simulation_forces.cpp: the force loops; simulation_lists.cpp: the neighbour and
+/// wall lists): when loops go parallel, and the
 /// fixed chunks that keep parallel sums and lists thread-count independent.
 
 #include <algorithm>

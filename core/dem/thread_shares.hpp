@@ -2,9 +2,9 @@
 /// \file
 /// Static work split between threads that follows their measured speed. Each thread keeps
 /// the same run of particles from step to step (its data stays in its core's cache, which
-/// a dynamic schedule loses: two threads ran 25 % slower with one), and the runs' lengths
-/// follow how fast each thread got through its last ones, so a slower core (a shared
-/// virtual CPU, a busy neighbour) gets less instead of holding the others up at every
+/// a dynamic schedule loses: two threads ran a quarter slower with one, docs/benchmarks.md), and
+/// the runs' lengths follow how fast each thread got through its last ones, so a slower core (a
+/// shared virtual CPU, a busy neighbour) gets less instead of holding the others up at every
 /// barrier. Where the bounds fall changes no result: every item is computed on its own.
 
 #include <algorithm>
