@@ -38,6 +38,10 @@ soilfabric_add_qtest(test_face_set SOURCES core/test_face_set.cpp
   LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_sphere_grid SOURCES core/test_sphere_grid.cpp
   LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_front_queue SOURCES core/test_front_queue.cpp
+  LIBS soilfabric_core LABELS unit)
+soilfabric_add_qtest(test_huge_page_allocator SOURCES core/test_huge_page_allocator.cpp
+  LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_sequential_packing SOURCES core/test_sequential_packing.cpp
   LIBS soilfabric_core LABELS unit regression)
 soilfabric_add_qtest(test_fabric_analysis SOURCES core/test_fabric_analysis.cpp

@@ -26,6 +26,17 @@ void ParticleSet::resize(std::size_t n) {
   fixed.resize(n, 0);
 }
 
+void ParticleSet::reserve(std::size_t n) {
+  position.reserve(n);
+  velocity.reserve(n);
+  angular_velocity.reserve(n);
+  radius.reserve(n);
+  density.reserve(n);
+  interval.reserve(n);
+  fabric.reserve(n);
+  fixed.reserve(n);
+}
+
 void ParticleSet::add(const Vec3& x, double r, double rho, std::int32_t interval_index) {
   position.push_back(x);
   velocity.push_back(Vec3::Zero());

@@ -32,6 +32,8 @@ struct ParticleSet {
   bool empty() const { return radius.empty(); }
   /// Resizes every array to `n`, new particles at rest, unfixed, no interval.
   void resize(std::size_t n);
+  /// Makes room in every array for `n` particles, without adding any.
+  void reserve(std::size_t n);
   /// Appends one particle at rest.
   void add(const Vec3& x, double r, double rho, std::int32_t interval_index);
   /// Mass of particle i (kg).

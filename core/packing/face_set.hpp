@@ -11,6 +11,8 @@
 #include <limits>
 #include <vector>
 
+#include "common/huge_page_allocator.hpp"
+
 namespace soilfabric {
 
 class FaceSet {
@@ -68,7 +70,7 @@ class FaceSet {
   }
 
   void grow() {
-    std::vector<Face> old = std::move(slots_);
+    auto old = std::move(slots_);
     slots_.assign(std::max<std::size_t>(64, 2 * old.size()), Face{kEmpty, kEmpty, kEmpty});
     size_ = 0;
     for (const Face& key : old) {
@@ -76,7 +78,7 @@ class FaceSet {
     }
   }
 
-  std::vector<Face> slots_;  // capacity a power of two, at most 3/4 full
+  std::vector<Face, HugePageAllocator<Face>> slots_;  // capacity a power of two, at most 3/4 full
   std::size_t size_ = 0;
 };
 

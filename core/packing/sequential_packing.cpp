@@ -7,14 +7,15 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <queue>
 #include <random>
 
 #include <Eigen/Geometry>
 
 #include "common/error.hpp"
+#include "common/huge_page_allocator.hpp"
 #include "common/number_format.hpp"
 #include "packing/face_set.hpp"
+#include "packing/front_queue.hpp"
 #include "packing/packing_measures.hpp"
 #include "packing/specimen_fit.hpp"
 #include "packing/sphere_grid.hpp"
@@ -96,8 +97,7 @@ class Packer {
     constexpr double kBandOfFinestDiameter = 0.25;
     band_per_u_ =
         0.5 * metric_.extent().minCoeff() / (kBandOfFinestDiameter * 2.0 * smallestRadius(list));
-    result_.particles.position.reserve(static_cast<std::size_t>(total_));
-    result_.particles.radius.reserve(static_cast<std::size_t>(total_));
+    result_.particles.reserve(static_cast<std::size_t>(total_));
   }
 
   PackingResult run() {
@@ -380,12 +380,15 @@ class Packer {
                        .cwiseMax(0.0)
                        .cwiseMin(1.0 - 1e-9);
     constexpr int kBits = 10;  // per axis: cells of 1/1024 of the container
-    std::uint64_t morton = 0;
-    const auto x = static_cast<std::uint64_t>(q.x() * (1 << kBits)),
-               y = static_cast<std::uint64_t>(q.y() * (1 << kBits)),
-               z = static_cast<std::uint64_t>(q.z() * (1 << kBits));
-    for (int bit = kBits - 1; bit >= 0; --bit)
-      morton = (morton << 3) | (((z >> bit) & 1) << 2) | (((y >> bit) & 1) << 1) | ((x >> bit) & 1);
+    // Bit b of x, y, z goes to bit 3b, 3b+1, 3b+2.
+    const auto spread = [](double unit) {
+      auto v = static_cast<std::uint32_t>(unit * (1 << kBits));
+      v = (v | v << 16) & 0x030000FFu;
+      v = (v | v << 8) & 0x0300F00Fu;
+      v = (v | v << 4) & 0x030C30C3u;
+      return (v | v << 2) & 0x09249249u;
+    };
+    const std::uint32_t morton = spread(q.x()) | spread(q.y()) << 1 | spread(q.z()) << 2;
     return std::floor(u * band_per_u_) + static_cast<double>(morton) * 0x1.0p-30;
   }
 
@@ -633,7 +636,7 @@ class Packer {
     while (!stop()) {
       if (heap_.empty() && !wake(offered)) break;
       if (heap_.empty()) continue;
-      const std::int32_t index = heap_.top().second;
+      const std::int32_t index = heap_.top().face;
       heap_.pop();
       Face f = faces_[static_cast<std::size_t>(index)];  // a copy, as faces_ grows
       if (closed_.contains(f.v)) continue;
@@ -696,12 +699,11 @@ class Packer {
   double band_per_u_ = 0.0;  // bands of the complete-mode front order per unit of distance
   double front_u_ = 0.0;     // outermost normalised distance of a placed centre
   std::vector<Wall> walls_;
-  std::vector<Face> faces_;
+  // The front's arrays are read at random as it grows: in huge pages.
+  std::vector<Face, HugePageAllocator<Face>> faces_;
   FaceSet closed_;
   std::deque<std::int32_t> fifo_;
-  std::priority_queue<std::pair<double, std::int32_t>, std::vector<std::pair<double, std::int32_t>>,
-                      std::greater<>>
-      heap_;
+  FrontQueue heap_;
   PackingResult result_;
 };
 

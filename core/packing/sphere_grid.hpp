@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/huge_page_allocator.hpp"
 #include "common/vec3.hpp"
 
 namespace soilfabric {
@@ -51,7 +52,7 @@ class SphereGrid {
     double max_radius = 0.0;  // largest radius this level holds (m)
     double per_cell = 0.0;    // 1 / cell edge (1/m): a product, where a division costs 10x more
     int nx = 1, ny = 1, nz = 1;
-    std::vector<std::int32_t> head;  // first sphere of each cell, -1 if none
+    std::vector<std::int32_t, HugePageAllocator<std::int32_t>> head;  // first sphere of each cell, -1 if none
     std::int64_t count = 0;
   };
   int levelOf(double radius) const;
@@ -71,8 +72,9 @@ class SphereGrid {
     Vec3 centre;
     double radius;
   };
-  std::vector<Stored> stored_;      // by id
-  std::vector<std::int32_t> next_;  // next sphere in the same cell
+  // Read at random by every query: in huge pages (HugePageAllocator).
+  std::vector<Stored, HugePageAllocator<Stored>> stored_;            // by id
+  std::vector<std::int32_t, HugePageAllocator<std::int32_t>> next_;  // next sphere in the same cell
   std::int32_t last_id_ = -1;       // the last id inserted
   bool ascending_ = true;           // every id inserted above the ones before
 };
