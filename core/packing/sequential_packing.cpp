@@ -98,6 +98,8 @@ class Packer {
     band_per_u_ =
         0.5 * metric_.extent().minCoeff() / (kBandOfFinestDiameter * 2.0 * smallestRadius(list));
     result_.particles.reserve(static_cast<std::size_t>(total_));
+    // The seed opens four faces, every later sphere at most three: no copy as it grows.
+    faces_.reserve(4 + 3 * static_cast<std::size_t>(total_));
   }
 
   PackingResult run() {

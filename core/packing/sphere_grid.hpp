@@ -27,7 +27,7 @@ class SphereGrid {
 
   /// Calls `visit(id, its centre, its radius)` for every stored sphere whose centre may lie
   /// within `radius + (its radius)` of `centre` (a superset of the overlapping ones), in an
-  /// order fixed by the insertions. Stops early when `visit` returns false; returns false
+  /// order fixed by the insertions (the finest level first). Stops early when `visit` returns false; returns false
   /// then.
   template <typename Visit>
   bool forEachNear(const Vec3& centre, double radius, Visit&& visit) const {
@@ -82,7 +82,11 @@ class SphereGrid {
 template <typename Visit>
 bool SphereGrid::forEachNearAbove(const Vec3& centre, double radius, std::int32_t above,
                                   Visit&& visit) const {
-  for (const Level& level : levels_) {
+  // The finest level first: by number the fines are most of a graded soil's grains, so a
+  // blocked trial meets its first overlap sooner (8-17 % fewer instructions in the
+  // packing, docs/benchmarks.md).
+  for (auto level_it = levels_.rbegin(); level_it != levels_.rend(); ++level_it) {
+    const Level& level = *level_it;
     if (level.count == 0) continue;
     const double reach = radius + level.max_radius;
     const Vec3 a = centre.array() - reach - lo_.array();
