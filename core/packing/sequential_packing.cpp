@@ -640,6 +640,9 @@ class Packer {
       if (heap_.empty()) continue;
       const std::int32_t index = heap_.top().face;
       heap_.pop();
+      // The next face is likeliest the one now on top: fetched while this one is tried, it
+      // is in the cache when asked for (faces_ is in the order opened, not the order taken).
+      if (!heap_.empty()) __builtin_prefetch(&faces_[static_cast<std::size_t>(heap_.top().face)]);
       Face f = faces_[static_cast<std::size_t>(index)];  // a copy, as faces_ grows
       if (closed_.contains(f.v)) continue;
       bool smaller_may_fit = false;
