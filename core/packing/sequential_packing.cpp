@@ -92,6 +92,7 @@ class Packer {
       total_mass_ += static_cast<double>(c.count) * c.particle_mass;
     findIntervalsLeft();
     buildWalls();
+    grid_.learnLevelOrder();
     // A quarter of the finest diameter: against the exact distance order the porosity as
     // grown moved by -0.022 to +0.004 (docs/benchmarks.md); thicker bands pack looser.
     constexpr double kBandOfFinestDiameter = 0.25;

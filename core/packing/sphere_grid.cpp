@@ -25,6 +25,13 @@ SphereGrid::SphereGrid(const Vec3& lo, const Vec3& hi, double min_radius, double
     levels_.push_back(std::move(level));
     level_radius *= 0.5;
   } while (level_radius >= min_radius * (1.0 - 1e-12) && levels_.size() < 24);
+  const std::size_t n = levels_.size();
+  for (std::size_t q = 0; q < n; ++q) {
+    for (std::size_t k = 0; k < n; ++k) order_.push_back(static_cast<std::uint8_t>(k));
+  }
+  work_.assign(n * n, 0.0);
+  stops_.assign(n * n, 0.0);
+  stops_since_reorder_.assign(n, 0);
 }
 
 int SphereGrid::levelOf(double radius) const {
@@ -32,6 +39,25 @@ int SphereGrid::levelOf(double radius) const {
   const double ratio = top_radius_ / std::max(radius, 1e-300);
   const int k = ratio <= 1.0 ? 0 : static_cast<int>(std::floor(std::log2(ratio) + 1e-12));
   return std::min(k, static_cast<int>(levels_.size()) - 1);
+}
+
+void SphereGrid::learnStop(std::size_t query_level, std::uint8_t level, std::int64_t work) const {
+  const std::size_t n = levels_.size(), row = query_level * n;
+  stops_[row + level] += 1.0;
+  work_[row + level] += static_cast<double>(work);
+  constexpr std::int64_t kStopsPerReorder = 1024;
+  if (++stops_since_reorder_[query_level] < kStopsPerReorder) return;
+  stops_since_reorder_[query_level] = 0;
+  const auto per_work = [&](std::uint8_t k) {
+    return stops_[row + k] / std::max(work_[row + k], 1.0);
+  };
+  std::stable_sort(order_.begin() + static_cast<std::ptrdiff_t>(row),
+                   order_.begin() + static_cast<std::ptrdiff_t>(row + n),
+                   [&](std::uint8_t a, std::uint8_t b) { return per_work(a) > per_work(b); });
+  for (std::size_t k = row; k < row + n; ++k) {
+    stops_[k] *= 0.5;
+    work_[k] *= 0.5;
+  }
 }
 
 void SphereGrid::insert(std::int32_t id, const Vec3& centre, double radius) {

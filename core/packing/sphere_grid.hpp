@@ -47,6 +47,23 @@ class SphereGrid {
 
   std::size_t levelCount() const { return levels_.size(); }
 
+  /// From now on, a query visits the levels in the order that of late stopped queries of
+  /// its size soonest: most stops per cell or sphere visited first (off at first: coarsest
+  /// level first). A query that stops at its first overlap (a blocked trial of the packing)
+  /// then meets it sooner. Where that is depends on the soil, the arrangement and the
+  /// query's size: fines around a layer-wise front, the coarse grains that fill most of a
+  /// discrete packing, and for a coarse query the fine levels' many small cells cost the
+  /// most. Queries then write to the grid, so none may run concurrently. What a query
+  /// visits does not change, only the order.
+  void learnLevelOrder() { learning_ = true; }
+
+  /// The levels (0 the coarsest) in the order a query of radius `radius` (m) visits them.
+  std::vector<int> levelOrderFor(double radius) const {
+    const std::size_t row = (learning_ ? queryLevel(radius) : 0) * levels_.size();
+    return {order_.begin() + static_cast<std::ptrdiff_t>(row),
+            order_.begin() + static_cast<std::ptrdiff_t>(row + levels_.size())};
+  }
+
  private:
   struct Level {
     double max_radius = 0.0;  // largest radius this level holds (m)
@@ -67,6 +84,26 @@ class SphereGrid {
   Vec3 lo_;
   double top_radius_ = 0.0;
   std::vector<Level> levels_;
+  // The order a query of size level q visits the levels in: order_[q * levels + i].
+  mutable std::vector<std::uint8_t> order_;
+  // learnLevelOrder(): per (query level, level), the cells and spheres that queries
+  // visited in it and the queries that stopped in it; halved at each reordering to follow
+  // the front.
+  bool learning_ = false;
+  mutable std::vector<double> work_, stops_;
+  mutable std::vector<std::int64_t> stops_since_reorder_;  // per query level
+  void learnStop(std::size_t query_level, std::uint8_t level, std::int64_t work) const;
+  // levelOf(radius), remembered for the last radius asked: the packing asks about a few
+  // sizes over and over.
+  std::size_t queryLevel(double radius) const {
+    if (radius != last_query_radius_) {
+      last_query_radius_ = radius;
+      last_query_level_ = static_cast<std::size_t>(levelOf(radius));
+    }
+    return last_query_level_;
+  }
+  mutable double last_query_radius_ = -1.0;
+  mutable std::size_t last_query_level_ = 0;
   // What a query reads of a sphere, side by side so that a visit costs one memory access.
   struct Stored {
     Vec3 centre;
@@ -82,11 +119,11 @@ class SphereGrid {
 template <typename Visit>
 bool SphereGrid::forEachNearAbove(const Vec3& centre, double radius, std::int32_t above,
                                   Visit&& visit) const {
-  // The finest level first: by number the fines are most of a graded soil's grains, so a
-  // blocked trial meets its first overlap sooner (8-17 % fewer instructions in the
-  // packing, docs/benchmarks.md).
-  for (auto level_it = levels_.rbegin(); level_it != levels_.rend(); ++level_it) {
-    const Level& level = *level_it;
+  const std::size_t query_level = learning_ ? queryLevel(radius) : 0;
+  const std::uint8_t* order = order_.data() + query_level * levels_.size();
+  for (std::size_t i = 0; i < levels_.size(); ++i) {
+    const std::uint8_t index = order[i];
+    const Level& level = levels_[index];
     if (level.count == 0) continue;
     const double reach = radius + level.max_radius;
     const Vec3 a = centre.array() - reach - lo_.array();
@@ -97,21 +134,28 @@ bool SphereGrid::forEachNearAbove(const Vec3& centre, double radius, std::int32_
               y1 = clampIndex(b.y(), level.per_cell, level.ny);
     const int z0 = clampIndex(a.z(), level.per_cell, level.nz),
               z1 = clampIndex(b.z(), level.per_cell, level.nz);
+    std::int64_t work = 0;  // cells and spheres visited in this level
     for (int z = z0; z <= z1; ++z) {
       for (int y = y0; y <= y1; ++y) {
         const std::size_t row = (static_cast<std::size_t>(z) * level.ny + y) * level.nx;
         for (int x = x0; x <= x1; ++x) {
+          ++work;
           for (std::int32_t id = level.head[row + x]; id >= 0; id = next_[id]) {
+            ++work;
             if (id <= above) {
               if (ascending_) break;  // the rest of the chain is lower still
               continue;
             }
             const Stored& s = stored_[static_cast<std::size_t>(id)];
-            if (!visit(id, s.centre, s.radius)) return false;
+            if (!visit(id, s.centre, s.radius)) {
+              if (learning_) learnStop(query_level, index, work);
+              return false;
+            }
           }
         }
       }
     }
+    if (learning_) work_[query_level * levels_.size() + index] += static_cast<double>(work);
   }
   return true;
 }

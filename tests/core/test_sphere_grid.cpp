@@ -2,6 +2,7 @@
 // ratio, the cell cap or where the spheres lie.
 #include <QtTest>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <vector>
@@ -95,6 +96,33 @@ class TestSphereGrid : public QObject {
     for (std::size_t i = balls.size(); i-- > 0;)
       grid.insert(static_cast<std::int32_t>(i), balls[i].centre, balls[i].radius);
     checkQueries(grid, balls, 6);
+  }
+
+  // Queries that stop at their first overlap, among many fines and a few coarse grains:
+  // the fine queries learn to visit the finest level first, and every query still sees
+  // what it must.
+  void aLearnedLevelOrderStillSeesEverySphere() {
+    std::vector<Ball> balls = scattered(40, 9);
+    std::mt19937_64 rng(10);
+    std::uniform_real_distribution<double> pos(-1.0, 1.0);
+    for (int i = 0; i < 100000; ++i) balls.push_back({Vec3(pos(rng), pos(rng), pos(rng)), 0.011});
+    SphereGrid grid(Vec3::Constant(-1.0), Vec3::Constant(1.0), 0.01, 0.2);
+    for (std::size_t i = 0; i < balls.size(); ++i)
+      grid.insert(static_cast<std::int32_t>(i), balls[i].centre, balls[i].radius);
+    const int finest = static_cast<int>(grid.levelCount()) - 1;
+    QCOMPARE(grid.levelOrderFor(0.011).front(), 0);  // before learning: coarsest first
+    grid.learnLevelOrder();
+    for (int q = 0; q < 50000; ++q) {
+      const Vec3 p(pos(rng), pos(rng), pos(rng));
+      grid.forEachNear(p, 0.011, [&](std::int32_t, const Vec3& c, double rc) {
+        return (c - p).norm() >= rc + 0.011;  // stop at the first overlap
+      });
+    }
+    QCOMPARE(grid.levelOrderFor(0.011).front(), finest);
+    std::vector<int> sorted = grid.levelOrderFor(0.011);
+    std::sort(sorted.begin(), sorted.end());
+    for (int k = 0; k <= finest; ++k) QCOMPARE(sorted[static_cast<std::size_t>(k)], k);
+    checkQueries(grid, balls, 11);
   }
 
   void aQueryStopsWhenItsVisitSaysSo() {
