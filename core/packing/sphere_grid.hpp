@@ -5,6 +5,9 @@
 /// level has cells about one level-diameter wide, so a query visits a few cells per level
 /// whatever the size ratio, instead of scanning fines through cells sized for the coarsest.
 
+#include <algorithm>
+#include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -93,17 +96,15 @@ class SphereGrid {
   mutable std::vector<double> work_, stops_;
   mutable std::vector<std::int64_t> stops_since_reorder_;  // per query level
   void learnStop(std::size_t query_level, std::uint8_t level, std::int64_t work) const;
-  // levelOf(radius), remembered for the last radius asked: the packing asks about a few
-  // sizes over and over.
+  // The level whose radii a query's radius falls among, as levelOf() but from the
+  // exponent bits of top / radius instead of a logarithm (every query asks): only the
+  // choice of learned order depends on it.
   std::size_t queryLevel(double radius) const {
-    if (radius != last_query_radius_) {
-      last_query_radius_ = radius;
-      last_query_level_ = static_cast<std::size_t>(levelOf(radius));
-    }
-    return last_query_level_;
+    const double ratio = top_radius_ / radius;
+    if (!(ratio > 1.0)) return 0;
+    const auto exponent = static_cast<std::size_t>((std::bit_cast<std::uint64_t>(ratio) >> 52) - 1023);
+    return std::min(exponent, levels_.size() - 1);
   }
-  mutable double last_query_radius_ = -1.0;
-  mutable std::size_t last_query_level_ = 0;
   // What a query reads of a sphere, side by side so that a visit costs one memory access.
   struct Stored {
     Vec3 centre;
