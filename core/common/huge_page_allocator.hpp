@@ -33,7 +33,8 @@ class HugePageAllocator {
   T* allocate(std::size_t n) {
     if (!isLarge(n)) return std::allocator<T>{}.allocate(n);
     // No object may exceed PTRDIFF_MAX bytes, rounding included.
-    constexpr auto kLargestBytes = static_cast<std::size_t>(std::numeric_limits<std::ptrdiff_t>::max());
+    constexpr auto kLargestBytes =
+        static_cast<std::size_t>(std::numeric_limits<std::ptrdiff_t>::max());
     if (n > (kLargestBytes - kHugePageBytes) / sizeof(T)) throw std::bad_array_new_length();
     void* block = std::aligned_alloc(kHugePageBytes, roundedBytes(n));
     if (block == nullptr) throw std::bad_alloc();

@@ -69,7 +69,8 @@ class FrontQueue {
   Entry& node(std::size_t p) { return slots_[p + kOffset]; }
   const Entry& node(std::size_t p) const { return slots_[p + kOffset]; }
 
-  std::vector<Entry, HugePageAllocator<Entry>> slots_ = std::vector<Entry, HugePageAllocator<Entry>>(kOffset);
+  std::vector<Entry, HugePageAllocator<Entry>> slots_ =
+      std::vector<Entry, HugePageAllocator<Entry>>(kOffset);
 };
 
 }  // namespace soilfabric

@@ -30,8 +30,8 @@ class SphereGrid {
 
   /// Calls `visit(id, its centre, its radius)` for every stored sphere whose centre may lie
   /// within `radius + (its radius)` of `centre` (a superset of the overlapping ones), in an
-  /// order fixed by the insertions (the finest level first). Stops early when `visit` returns false; returns false
-  /// then.
+  /// order fixed by the insertions (the finest level first). Stops early when `visit` returns
+  /// false; returns false then.
   template <typename Visit>
   bool forEachNear(const Vec3& centre, double radius, Visit&& visit) const {
     return forEachNearAbove(centre, radius, -1, visit);
@@ -72,7 +72,8 @@ class SphereGrid {
     double max_radius = 0.0;  // largest radius this level holds (m)
     double per_cell = 0.0;    // 1 / cell edge (1/m): a product, where a division costs 10x more
     int nx = 1, ny = 1, nz = 1;
-    std::vector<std::int32_t, HugePageAllocator<std::int32_t>> head;  // first sphere of each cell, -1 if none
+    std::vector<std::int32_t, HugePageAllocator<std::int32_t>>
+        head;  // first sphere of each cell, -1 if none
     std::int64_t count = 0;
   };
   int levelOf(double radius) const;
@@ -102,7 +103,8 @@ class SphereGrid {
   std::size_t queryLevel(double radius) const {
     const double ratio = top_radius_ / radius;
     if (!(ratio > 1.0)) return 0;
-    const auto exponent = static_cast<std::size_t>((std::bit_cast<std::uint64_t>(ratio) >> 52) - 1023);
+    const auto exponent =
+        static_cast<std::size_t>((std::bit_cast<std::uint64_t>(ratio) >> 52) - 1023);
     return std::min(exponent, levels_.size() - 1);
   }
   // What a query reads of a sphere, side by side so that a visit costs one memory access.
@@ -113,8 +115,8 @@ class SphereGrid {
   // Read at random by every query: in huge pages (HugePageAllocator).
   std::vector<Stored, HugePageAllocator<Stored>> stored_;            // by id
   std::vector<std::int32_t, HugePageAllocator<std::int32_t>> next_;  // next sphere in the same cell
-  std::int32_t last_id_ = -1;       // the last id inserted
-  bool ascending_ = true;           // every id inserted above the ones before
+  std::int32_t last_id_ = -1;                                        // the last id inserted
+  bool ascending_ = true;  // every id inserted above the ones before
 };
 
 template <typename Visit>

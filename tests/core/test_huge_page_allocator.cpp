@@ -31,7 +31,8 @@ class TestHugePageAllocator : public QObject {
     std::vector<std::int64_t, HugePageAllocator<std::int64_t>> v;
     for (std::int64_t i = 0; i < 1'000'000; ++i) v.push_back(3 * i + 1);  // 8 MB
     bool intact = true;
-    for (std::int64_t i = 0; i < 1'000'000; ++i) intact = intact && v[static_cast<std::size_t>(i)] == 3 * i + 1;
+    for (std::int64_t i = 0; i < 1'000'000; ++i)
+      intact = intact && v[static_cast<std::size_t>(i)] == 3 * i + 1;
     QVERIFY(intact);
     v.resize(10);
     v.shrink_to_fit();  // back into a small block
