@@ -524,11 +524,8 @@ class Packer {
   // `blocker` is a sphere that blocked the coarser trial (or kNone): the next, slightly
   // smaller trial usually overlaps it or the last sphere to block, which one distance each
   // tells without a grid query.
-  bool tryFiner(const Face& f, int from, std::int32_t blocker) {
-    const bool spheres_only = !isWall(f.v[0]) && !isWall(f.v[1]) && !isWall(f.v[2]);
-    std::optional<FaceTrilateration> face;  // a face of three spheres: its frame, once
-    if (spheres_only)
-      face.emplace(std::array<Sphere, 3>{sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])});
+  // `face` is the face's frame when its members are three spheres, else null.
+  bool tryFiner(const Face& f, const FaceTrilateration* face, int from, std::int32_t blocker) {
     std::array<std::int32_t, 2> recent{blocker, kNone};
     for (int k = largestRemaining(from); k != kNone; k = largestRemaining(k + 1)) {
       Vec3 p;
@@ -579,7 +576,11 @@ class Packer {
     Vec3 p;
     const double r = radius_[static_cast<std::size_t>(k)];
     std::int32_t blocker = kNone;
-    if (candidate(f.v, f.apex, r, p)) {
+    // A face of three spheres: its frame once, for this size and the discrete fallback's.
+    std::optional<FaceTrilateration> face;
+    if (!isWall(f.v[0]) && !isWall(f.v[1]) && !isWall(f.v[2]))
+      face.emplace(std::array<Sphere, 3>{sphere(f.v[0]), sphere(f.v[1]), sphere(f.v[2])});
+    if (face ? candidateOn(*face, f.apex, r, p) : candidate(f.v, f.apex, r, p)) {
       if (!inLayerWiseSkin(p, r)) return false;
       const bool still_blocked_twice = f.blocked_by[1] != kNone &&
                                        overlaps(f.blocked_by[0], p, r) &&
@@ -602,7 +603,8 @@ class Packer {
         return false;
       }
     }
-    if (options_.arrangement == Arrangement::Discrete) return tryFiner(f, k + 1, blocker);
+    if (options_.arrangement == Arrangement::Discrete)
+      return tryFiner(f, face ? &*face : nullptr, k + 1, blocker);
     return false;
   }
 
