@@ -30,8 +30,8 @@ class SphereGrid {
 
   /// Calls `visit(id, its centre, its radius)` for every stored sphere whose centre may lie
   /// within `radius + (its radius)` of `centre` (a superset of the overlapping ones), in an
-  /// order fixed by the insertions (the finest level first). Stops early when `visit` returns
-  /// false; returns false then.
+  /// order fixed by the insertions and the level order (coarsest level first, unless
+  /// learnLevelOrder()). Stops early when `visit` returns false; returns false then.
   template <typename Visit>
   bool forEachNear(const Vec3& centre, double radius, Visit&& visit) const {
     return forEachNearAbove(centre, radius, -1, visit);
