@@ -613,7 +613,8 @@ class Packer {
   // The published rules: first in, first out; every face tried once.
   void runFifo() {
     while (!fifo_.empty() && !stop()) {
-      Face f = faces_[static_cast<std::size_t>(fifo_.front())];  // a copy, as faces_ grows
+      // A copy: a trial here keeps none of its notes on the face.
+      Face f = faces_[static_cast<std::size_t>(fifo_.front())];
       fifo_.pop_front();
       if (closed_.contains(f.v)) continue;
       bool smaller_may_fit = false;
@@ -646,7 +647,8 @@ class Packer {
       // The next face is likeliest the one now on top: fetched while this one is tried, it
       // is in the cache when asked for (faces_ is in the order opened, not the order taken).
       if (!heap_.empty()) __builtin_prefetch(&faces_[static_cast<std::size_t>(heap_.top().face)]);
-      Face f = faces_[static_cast<std::size_t>(index)];  // a copy, as faces_ grows
+      // A copy: the trial's notes on the face (blocked_by) are kept only if it waits.
+      Face f = faces_[static_cast<std::size_t>(index)];
       if (closed_.contains(f.v)) continue;
       bool smaller_may_fit = false;
       if (!tryFace(f, smaller_may_fit) && smaller_may_fit) {
