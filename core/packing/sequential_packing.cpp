@@ -298,6 +298,23 @@ class Packer {
     return true;
   }
 
+  // The side of a face's plane away from its apex, where all its candidates lie: +1 above,
+  // -1 below, 0 when the apex is so close to the plane that rounding could decide
+  // awayFrom()'s comparison (which then decides, as for a single trial).
+  int awaySide(const FaceTrilateration& face, std::int32_t member, std::int32_t apex) const {
+    if (apex == kNone) return +1;  // awayFrom() takes the first solution, `above`
+    constexpr double kClearly = 1e-3;
+    if (isWall(apex)) {
+      const double towards =
+          walls_[static_cast<std::size_t>(wallIndex(apex))].inward.dot(face.normal());
+      return std::abs(towards) > kClearly ? (towards > 0.0 ? +1 : -1) : 0;
+    }
+    const Vec3 to_apex = centre(apex) - centre(member);
+    const double height = face.normal().dot(to_apex);
+    return height * height > kClearly * kClearly * to_apex.squaredNorm() ? (height < 0.0 ? +1 : -1)
+                                                                         : 0;
+  }
+
   // Of two mirror solutions, the one on the far side from `apex` (sphere or wall).
   Vec3 awayFrom(std::int32_t apex, const std::array<Vec3, 2>& s) const {
     if (apex == kNone) return s[0];
@@ -527,10 +544,15 @@ class Packer {
   // `face` is the face's frame when its members are three spheres, else null.
   bool tryFiner(const Face& f, const FaceTrilateration* face, int from, std::int32_t blocker) {
     std::array<std::int32_t, 2> recent{blocker, kNone};
+    // Many sizes on one face: each only its solution on the known side.
+    const int away = face ? awaySide(*face, f.v[0], f.apex) : 0;
     for (int k = largestRemaining(from); k != kNone; k = largestRemaining(k + 1)) {
       Vec3 p;
       const double r = radius_[static_cast<std::size_t>(k)];
-      if (!(face ? candidateOn(*face, f.apex, r, p) : candidate(f.v, f.apex, r, p))) {
+      const bool on_face = away != 0 ? face->centreOnSide(r, away > 0, p)
+                           : face    ? candidateOn(*face, f.apex, r, p)
+                                     : candidate(f.v, f.apex, r, p);
+      if (!on_face) {
         // Finer spheres only fall through the gap more easily: go to the constriction.
         break;
       }

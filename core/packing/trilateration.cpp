@@ -29,28 +29,50 @@ FaceTrilateration::InPlane FaceTrilateration::solveInPlane(double r) const {
   return {x, y, R0 * R0 - x * x - y * y};
 }
 
-Trilateration FaceTrilateration::at(double r) const {
-  Trilateration t;
-  if (!valid_) return t;
+inline FaceTrilateration::Solved FaceTrilateration::solve(double r) const {
+  Solved out{TrilaterationStatus::Degenerate, Vec3::Zero(), 0.0};
+  if (!valid_) return out;
   const double R0 = s_[0].radius + r;
   const InPlane p = solveInPlane(r);
   // Relative to R0^2 so a sphere that just fits is recognised whatever the units.
   const double tolerance = 1e-14 * R0 * R0;
   if (p.z2 < -tolerance) {
-    t.status = TrilaterationStatus::NoSolution;
-    return t;
+    out.status = TrilaterationStatus::NoSolution;
+    return out;
   }
-  const Vec3 foot = s_[0].centre + p.x * ex_ + p.y * ey_;
+  out.foot = s_[0].centre + p.x * ex_ + p.y * ey_;
   if (p.z2 <= tolerance) {
-    t.status = TrilaterationStatus::Tangent;
-    t.above = t.below = foot;
-    return t;
+    out.status = TrilaterationStatus::Tangent;
+    return out;
   }
-  const double z = std::sqrt(p.z2);
-  t.status = TrilaterationStatus::TwoSolutions;
-  t.above = foot + z * ez_;
-  t.below = foot - z * ez_;
+  out.status = TrilaterationStatus::TwoSolutions;
+  out.z = std::sqrt(p.z2);
+  return out;
+}
+
+Trilateration FaceTrilateration::at(double r) const {
+  const Solved s = solve(r);
+  Trilateration t;
+  t.status = s.status;
+  if (s.status == TrilaterationStatus::Tangent) {
+    t.above = t.below = s.foot;
+  } else if (s.status == TrilaterationStatus::TwoSolutions) {
+    t.above = s.foot + s.z * ez_;
+    t.below = s.foot - s.z * ez_;
+  }
   return t;
+}
+
+bool FaceTrilateration::centreOnSide(double r, bool above, Vec3& out) const {
+  const Solved s = solve(r);
+  if (s.status == TrilaterationStatus::Tangent) {
+    out = s.foot;
+  } else if (s.status == TrilaterationStatus::TwoSolutions) {
+    out = above ? Vec3(s.foot + s.z * ez_) : Vec3(s.foot - s.z * ez_);
+  } else {
+    return false;
+  }
+  return true;
 }
 
 bool FaceTrilateration::passesThrough(double r) const {

@@ -59,6 +59,12 @@ class FaceTrilateration {
   Sphere constriction() const;
   bool passesThrough(double r) const;
 
+  /// Only the centre of at(r) on one side of the plane: `above` or `below` (m), bit for
+  /// bit; false when at(r) finds none. Half the work where the side is known beforehand.
+  bool centreOnSide(double r, bool above, Vec3& out) const;
+  /// Unit normal of the plane of the three centres, pointing to the `above` side (-).
+  const Vec3& normal() const { return ez_; }
+
  private:
   // In-plane coordinates (x, y) of the point at distances s[i].radius + r from the three
   // centres, and z^2 = (s[0].radius + r)^2 - x^2 - y^2.
@@ -66,6 +72,14 @@ class FaceTrilateration {
     double x, y, z2;
   };
   InPlane solveInPlane(double r) const;
+  // The point in the plane below the solutions (foot, m) and the height z (m) of the
+  // solutions above it; status as at(r).
+  struct Solved {
+    TrilaterationStatus status;
+    Vec3 foot;
+    double z;
+  };
+  Solved solve(double r) const;
 
   std::array<Sphere, 3> s_;
   // The local frame: origin at s0, ex towards s1, ey in the plane towards s2.

@@ -151,6 +151,20 @@ class TestSequentialPacking : public QObject {
     }
   }
 
+  void discreteFallbackPlacesFinerSizesOnTheFace() {
+    // A face that the offered size cannot take tries the finer ones, on the face's side
+    // away from its apex: in the published discrete rules that places most of the fines.
+    const Case c = preset("ng-cu2.0.json", 0.009);
+    for (PackingFill f : {PackingFill::Original, PackingFill::Complete}) {
+      const PackingResult r = pack(c, Arrangement::Discrete, f);
+      // Measured: 1068 of 1352 (original) and 775 of 1831 (complete); on the apex's side,
+      // 0 of 258 and 199 of 1831.
+      QVERIFY2(
+          4 * r.placed_by_finer_fallback >= static_cast<std::int64_t>(r.particles.size()),
+          qPrintable(QString("%1 of %2").arg(r.placed_by_finer_fallback).arg(r.particles.size())));
+    }
+  }
+
   void sameSeedSameBytesOtherSeedOtherPacking() {
     const Case c = preset("ng-cu2.0.json", 0.008);
     for (PackingFill f : {PackingFill::Complete, PackingFill::Original}) {

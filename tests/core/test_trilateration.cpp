@@ -73,6 +73,14 @@ class TestTrilateration : public QObject {
           for (const Sphere& x : s) QVERIFY(relativeDistanceError(once.above, x, r) < 1e-12);
         }
         QCOMPARE(face.passesThrough(r), passesThrough(s, r));
+        // One side only: the same bits as that side of at(), and none when at() has none.
+        Vec3 above = Vec3::Constant(NAN), below = Vec3::Constant(NAN);
+        QCOMPARE(face.centreOnSide(r, true, above), once.found());
+        QCOMPARE(face.centreOnSide(r, false, below), once.found());
+        if (once.found()) {
+          QVERIFY(above == once.above && below == once.below);
+          QVERIFY(face.normal().dot(above - s[0].centre) >= face.normal().dot(below - s[0].centre));
+        }
       }
       QCOMPARE(face.constriction().radius, constriction(s).radius);
     }
