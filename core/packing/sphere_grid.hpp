@@ -31,7 +31,8 @@ class SphereGrid {
   /// Calls `visit(id, its centre, its radius)` for every stored sphere whose centre may lie
   /// within `radius + (its radius)` of `centre` (a superset of the overlapping ones), in an
   /// order fixed by the insertions and the level order (coarsest level first, unless
-  /// learnLevelOrder()). Stops early when `visit` returns false; returns false then.
+  /// learnLevelOrder(), which also takes the rows of wide boxes from the centre out).
+  /// Stops early when `visit` returns false; returns false then.
   template <typename Visit>
   bool forEachNear(const Vec3& centre, double radius, Visit&& visit) const {
     return forEachNearAbove(centre, radius, -1, visit);
@@ -57,7 +58,9 @@ class SphereGrid {
   /// query's size: fines around a layer-wise front, the coarse grains that fill most of a
   /// discrete packing, and for a coarse query the fine levels' many small cells cost the
   /// most. Queries then write to the grid, so none may run concurrently. What a query
-  /// visits does not change, only the order.
+  /// visits does not change, only the order. Within a level, a query whose box is four
+  /// or more cells deep (a coarse query in a fine level) then takes the rows of cells
+  /// through its centre first.
   void learnLevelOrder() { learning_ = true; }
 
   /// The levels (0 the coarsest) in the order a query of radius `radius` (m) visits them.
@@ -77,6 +80,15 @@ class SphereGrid {
     std::int64_t count = 0;
   };
   int levelOf(double radius) const;
+  struct Box {
+    int x0, x1, y0, y1, z0, z1;  // a query's cells in one level, inclusive
+  };
+  // Visits the cells of `box` row by row (along x), the rows in order or, kOutwards,
+  // from row (yc, zc) outwards; false if `visit` stopped the query.
+  template <bool kOutwards, typename Visit>
+  bool visitRows(const Level& level, const Box& box, int yc, int zc, std::int32_t above,
+                 std::size_t query_level, std::uint8_t index, std::int64_t& work,
+                 Visit& visit) const;
   // Cell index of coordinate x (from the grid origin), clamped to the grid. Insertions
   // and queries index alike, so a query's cells cover every sphere it must see.
   static int clampIndex(double x, double per_cell, int n) {
@@ -138,27 +150,56 @@ bool SphereGrid::forEachNearAbove(const Vec3& centre, double radius, std::int32_
     const int z0 = clampIndex(a.z(), level.per_cell, level.nz),
               z1 = clampIndex(b.z(), level.per_cell, level.nz);
     std::int64_t work = 0;  // cells and spheres visited in this level
-    for (int z = z0; z <= z1; ++z) {
-      for (int y = y0; y <= y1; ++y) {
-        const std::size_t row = (static_cast<std::size_t>(z) * level.ny + y) * level.nx;
-        for (int x = x0; x <= x1; ++x) {
+    const Box box{x0, x1, y0, y1, z0, z1};
+    // A learning grid visits the rows of a wide box (a coarse query in a fine level) from
+    // the query's centre outwards: a sphere in the way is likelier there than in the
+    // box's corners, and a blocked trial stops at the first it meets.
+    if (learning_ && z1 - z0 >= 3) {
+      const int yc = clampIndex(centre.y() - lo_.y(), level.per_cell, level.ny);
+      const int zc = clampIndex(centre.z() - lo_.z(), level.per_cell, level.nz);
+      if (!visitRows<true>(level, box, yc, zc, above, query_level, index, work, visit))
+        return false;
+    } else if (!visitRows<false>(level, box, y0, z0, above, query_level, index, work, visit)) {
+      return false;
+    }
+    if (learning_) work_[query_level * levels_.size() + index] += static_cast<double>(work);
+  }
+  return true;
+}
+
+template <bool kOutwards, typename Visit>
+bool SphereGrid::visitRows(const Level& level, const Box& box, int yc, int zc, std::int32_t above,
+                           std::size_t query_level, std::uint8_t index, std::int64_t& work,
+                           Visit& visit) const {
+  const auto nth = [](int t, int first, int c) {
+    if constexpr (kOutwards) return (t & 1) != 0 ? c + (t + 1) / 2 : c - t / 2;
+    return first + t;
+  };
+  const int tz_end = kOutwards ? 2 * std::max(zc - box.z0, box.z1 - zc) + 1 : box.z1 - box.z0 + 1;
+  const int ty_end = kOutwards ? 2 * std::max(yc - box.y0, box.y1 - yc) + 1 : box.y1 - box.y0 + 1;
+  for (int tz = 0; tz < tz_end; ++tz) {
+    const int z = nth(tz, box.z0, zc);
+    if (kOutwards && (z < box.z0 || z > box.z1)) continue;
+    for (int ty = 0; ty < ty_end; ++ty) {
+      const int y = nth(ty, box.y0, yc);
+      if (kOutwards && (y < box.y0 || y > box.y1)) continue;
+      const std::size_t row = (static_cast<std::size_t>(z) * level.ny + y) * level.nx;
+      for (int x = box.x0; x <= box.x1; ++x) {
+        ++work;
+        for (std::int32_t id = level.head[row + x]; id >= 0; id = next_[id]) {
           ++work;
-          for (std::int32_t id = level.head[row + x]; id >= 0; id = next_[id]) {
-            ++work;
-            if (id <= above) {
-              if (ascending_) break;  // the rest of the chain is lower still
-              continue;
-            }
-            const Stored& s = stored_[static_cast<std::size_t>(id)];
-            if (!visit(id, s.centre, s.radius)) {
-              if (learning_) learnStop(query_level, index, work);
-              return false;
-            }
+          if (id <= above) {
+            if (ascending_) break;  // the rest of the chain is lower still
+            continue;
+          }
+          const Stored& s = stored_[static_cast<std::size_t>(id)];
+          if (!visit(id, s.centre, s.radius)) {
+            if (learning_) learnStop(query_level, index, work);
+            return false;
           }
         }
       }
     }
-    if (learning_) work_[query_level * levels_.size() + index] += static_cast<double>(work);
   }
   return true;
 }

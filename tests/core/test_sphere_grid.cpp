@@ -122,6 +122,8 @@ class TestSphereGrid : public QObject {
     std::vector<int> sorted = grid.levelOrderFor(0.011);
     std::sort(sorted.begin(), sorted.end());
     for (int k = 0; k <= finest; ++k) QCOMPARE(sorted[static_cast<std::size_t>(k)], k);
+    // The checked queries of up to 0.3 m in the fine level's 0.022 m cells also walk
+    // their rows from the centre out, as a learning grid does in wide boxes.
     checkQueries(grid, balls, 11);
   }
 
