@@ -480,7 +480,8 @@ std::size_t Simulation::memoryBytes() const {
        bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
   b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_overlap_) +
        bytesOf(wall_particle_force_) + bytesOf(wall_near_offset_) + bytesOf(wall_near_) +
-       bytesOf(wall_owner_) + bytesOf(walls_built_at_);
+       bytesOf(wall_owner_) + bytesOf(walls_built_at_) + bytesOf(candidates_) +
+       bytesOf(candidates_built_at_);
   b += bytesOf(walls_) + bytesOf(wall_force_) + bytesOf(wall_contacts_) + bytesOf(wall_damping_) +
        bytesOf(wall_force_before_);
   return b;

@@ -185,6 +185,10 @@ class Simulation {
   };
   void setUpParticles();  // masses, skin, damping, features and zeroed work arrays
   void buildNeighbourList();
+  // The pairs (i < j, sorted) whose gap is below `extra` (m), by a grid search.
+  std::vector<Pair> searchPairs(double extra) const;
+  // Whether candidates_ still hold every pair within the skin.
+  bool candidatesCover() const;
   // Throws InputError for a start no run can make sense of: two particles (not both
   // fixed) at one centre, or a free particle's centre beyond a wall.
   void refuseImpossibleStart() const;
@@ -261,6 +265,12 @@ class Simulation {
   std::vector<Vec3> wall_particle_force_;
   std::vector<Vec3> built_at_;  // positions at the last list build
   double skin_ = 0.0;
+  // The pairs with a gap below kCandidateSkins skins when last searched, and the
+  // positions then: each list build keeps those within the skin, until a particle has
+  // moved too far for them to hold every such pair (candidatesCover).
+  static constexpr double kCandidateSkins = 5.0;
+  std::vector<Pair> candidates_;
+  std::vector<Vec3> candidates_built_at_;
   double totalEnergy() const;            // kinetic + elastic + gravitational potential (J)
   double energy_start_ = 0.0;            // totalEnergy() at the start (J)
   double wall_work_ = 0.0;               // work done on the particles by moving walls (J)

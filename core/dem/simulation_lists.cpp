@@ -47,50 +47,95 @@ void Simulation::orderByCell() {
   permute(p_.fixed);
 }
 
-void Simulation::buildNeighbourList() {
+std::vector<Simulation::Pair> Simulation::searchPairs(double extra) const {
   const std::size_t n = p_.size();
   std::vector<Pair> pairs;
-  if (n > 1) {
-    Vec3 lo = p_.position[0], hi = p_.position[0];
-    for (const Vec3& x : p_.position) {
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-    const auto [r_min, r_max] = std::minmax_element(p_.radius.begin(), p_.radius.end());
-    // A few cells per particle at most: the list is rebuilt often, and a scattered set
-    // (particles flying off) must not allocate a huge grid each time.
-    SphereGrid grid(lo, hi, *r_min, *r_max, 4.0 * static_cast<double>(n) + 1024.0);
-    for (std::size_t i = 0; i < n; ++i)
-      grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
-    // Chunks of particles searched in parallel, each particle's partners sorted: the
-    // chunks hold increasing i, so their concatenation is the sorted list whatever their
-    // size. Small ones share the search evenly between threads (4,096 particles a chunk
-    // gave 10,000 grains three chunks, split 2:1 between two threads).
-    constexpr std::size_t kSearchChunk = 512;
-    const std::size_t chunks = (n + kSearchChunk - 1) / kSearchChunk;
-    std::vector<std::vector<Pair>> found(chunks);
-#pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
-    for (std::size_t c = 0; c < chunks; ++c) {
-      std::vector<Pair>& out = found[c];
-      for (std::size_t i = c * kSearchChunk, end = std::min(n, i + kSearchChunk); i < end; ++i) {
-        const Vec3& pi = p_.position[i];
-        const auto id = static_cast<std::int32_t>(i);
-        const std::size_t first = out.size();
-        const auto partner = [&](std::int32_t j, const Vec3& pj, double rj) {
-          const double reach = p_.radius[i] + rj + skin_;
-          if ((pj - pi).squaredNorm() < reach * reach) out.push_back({id, j});
-          return true;
-        };
-        grid.forEachNearAbove(pi, p_.radius[i] + skin_, id, partner);
-        std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
-                  [](const Pair& x, const Pair& y) { return x.j < y.j; });
-      }
-    }
-    std::size_t total = 0;
-    for (const std::vector<Pair>& f : found) total += f.size();
-    pairs.reserve(total);
-    for (const std::vector<Pair>& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
+  if (n < 2) return pairs;
+  Vec3 lo = p_.position[0], hi = p_.position[0];
+  for (const Vec3& x : p_.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
   }
+  const auto [r_min, r_max] = std::minmax_element(p_.radius.begin(), p_.radius.end());
+  // A few cells per particle at most: the list is rebuilt often, and a scattered set
+  // (particles flying off) must not allocate a huge grid each time.
+  SphereGrid grid(lo, hi, *r_min, *r_max, 4.0 * static_cast<double>(n) + 1024.0);
+  for (std::size_t i = 0; i < n; ++i)
+    grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
+  // Chunks of particles searched in parallel, each particle's partners sorted: the
+  // chunks hold increasing i, so their concatenation is the sorted list whatever their
+  // size. Small ones share the search evenly between threads (4,096 particles a chunk
+  // gave 10,000 grains three chunks, split 2:1 between two threads).
+  constexpr std::size_t kSearchChunk = 512;
+  const std::size_t chunks = (n + kSearchChunk - 1) / kSearchChunk;
+  std::vector<std::vector<Pair>> found(chunks);
+#pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    std::vector<Pair>& out = found[c];
+    for (std::size_t i = c * kSearchChunk, end = std::min(n, i + kSearchChunk); i < end; ++i) {
+      const Vec3& pi = p_.position[i];
+      const auto id = static_cast<std::int32_t>(i);
+      const std::size_t first = out.size();
+      const auto partner = [&](std::int32_t j, const Vec3& pj, double rj) {
+        const double reach = p_.radius[i] + rj + extra;
+        if ((pj - pi).squaredNorm() < reach * reach) out.push_back({id, j});
+        return true;
+      };
+      grid.forEachNearAbove(pi, p_.radius[i] + extra, id, partner);
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                [](const Pair& x, const Pair& y) { return x.j < y.j; });
+    }
+  }
+  std::size_t total = 0;
+  for (const std::vector<Pair>& f : found) total += f.size();
+  pairs.reserve(total);
+  for (const std::vector<Pair>& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
+  return pairs;
+}
+
+bool Simulation::candidatesCover() const {
+  const std::size_t n = p_.size();
+  if (candidates_built_at_.size() != n) return false;
+  // A pair within reach now was within reach + 2 D when the candidates were searched, D
+  // the largest displacement since: they hold every such pair while 2 D stays below their
+  // extra reach over the skin (with a margin for rounding).
+  const double allowed = 0.49 * (kCandidateSkins - 1.0) * skin_;
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n > kParallelFrom)
+  for (std::size_t i = 0; i < n; ++i)
+    worst = std::max(worst, (p_.position[i] - candidates_built_at_[i]).squaredNorm());
+  return worst < allowed * allowed;
+}
+
+void Simulation::buildNeighbourList() {
+  // The grid search is the list build's dearest part: it looks for the pairs within a
+  // wider reach (the candidates), kept over several builds, and each build keeps those
+  // within the skin, a linear pass. Both test the same distance with the same expression,
+  // so the list is the one a search of its own would give, in the same order.
+  if (!candidatesCover()) {
+    candidates_ = searchPairs(kCandidateSkins * skin_);
+    candidates_built_at_ = p_.position;
+  }
+  const std::size_t m = candidates_.size();
+  constexpr std::size_t kFilterChunk = 16384;
+  const std::size_t chunks = (m + kFilterChunk - 1) / kFilterChunk;
+  std::vector<std::vector<Pair>> kept(chunks);
+#pragma omp parallel for schedule(static) if (m > kFilterChunk)
+  for (std::size_t c = 0; c < chunks; ++c) {
+    std::vector<Pair>& out = kept[c];
+    for (std::size_t k = c * kFilterChunk, end = std::min(m, k + kFilterChunk); k < end; ++k) {
+      const auto i = static_cast<std::size_t>(candidates_[k].i),
+                 j = static_cast<std::size_t>(candidates_[k].j);
+      const double reach = p_.radius[i] + p_.radius[j] + skin_;
+      if ((p_.position[j] - p_.position[i]).squaredNorm() < reach * reach)
+        out.push_back(candidates_[k]);
+    }
+  }
+  std::size_t total = 0;
+  for (const std::vector<Pair>& f : kept) total += f.size();
+  std::vector<Pair> pairs;
+  pairs.reserve(total);
+  for (const std::vector<Pair>& f : kept) pairs.insert(pairs.end(), f.begin(), f.end());
   // Carry tangential springs over from the old list (both sorted: one merge).
   std::vector<Vec3> shear(pairs.size(), Vec3::Zero()), rolling(pairs.size(), Vec3::Zero());
   std::size_t old = 0;

@@ -115,6 +115,25 @@ class TestDemContact : public QObject {
     QVERIFY(std::abs(after.velocity[1].x() - v) < 1e-6 * v);
   }
 
+  void aSphereFromAfarStillMeetsItsPartner() {
+    // The list builds keep a wider search's pairs until a particle has moved too far for
+    // them to be complete: a sphere that starts 40 radii away, far beyond that search,
+    // must still be listed in time to hit the other one (equal masses, no damping: they
+    // exchange velocities).
+    const double r = 1e-3, kn = 1e4, v = 10.0;
+    ParticleSet ps = spheres({{Vec3::Zero(), r}, {Vec3(42.0 * r, 0, 0), r}});
+    ps.velocity[1] = Vec3(-v, 0, 0);
+    const double t_contact = std::numbers::pi * std::sqrt(0.5 * mass(r) / kn);
+    Simulation sim(ps, {}, frictionless(kn, t_contact / 50.0));
+    QVERIFY(sim.contacts().empty());
+    const auto steps = static_cast<std::int64_t>((40.0 * r / v + 2.0 * t_contact) / sim.dt());
+    QVERIFY(sim.step(steps).ok);
+    const ParticleSet after = sim.state();
+    QVERIFY2(std::abs(after.velocity[0].x() + v) < 1e-3 * v,
+             qPrintable(QString::number(after.velocity[0].x())));
+    QVERIFY(std::abs(after.velocity[1].x()) < 1e-3 * v);
+  }
+
   void dampedImpactGivesTheRestitutionAsked_data() {
     QTest::addColumn<double>("e");
     QTest::addColumn<double>("r2");
