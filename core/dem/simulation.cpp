@@ -314,19 +314,18 @@ StepStatus Simulation::step(std::int64_t count) {
   const bool parallel = n > kParallelFrom && omp_get_max_threads() > 1;
   for (std::int64_t s = 0; s < count; ++s) {
     // Each thread moves the particles it computes the forces of (forEachThreadRun):
-    // their data stays in its core's cache.
+    // their data stays in its core's cache. The drift also finds how far the particles
+    // have moved since the list was built, per thread.
+    moved2_.assign(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)), 0.0);
     const auto kickAndDrift = [&](std::size_t first, std::size_t last) {
+      double moved2 = 0.0;
       for (std::size_t i = first; i < last; ++i) {
         p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
         p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
         p_.position[i] += dt * p_.velocity[i];
+        moved2 = std::max(moved2, (p_.position[i] - built_at_[i]).squaredNorm());
       }
-    };
-    const auto kick = [&](std::size_t first, std::size_t last) {
-      for (std::size_t i = first; i < last; ++i) {
-        p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
-        p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
-      }
+      moved2_[parallel ? static_cast<std::size_t>(omp_get_thread_num()) : 0] = moved2;
     };
     if (parallel) {
       forEachThreadRun(kickAndDrift);
@@ -335,11 +334,12 @@ StepStatus Simulation::step(std::int64_t count) {
     }
     wall_force_before_ = wall_force_;
     for (Wall& w : walls_) w.point += dt * w.velocity;
-    if (needsRebuild()) buildNeighbourList();
+    if (needsRebuild(*std::max_element(moved2_.begin(), moved2_.end()))) buildNeighbourList();
     // The checks below end the call when they fail, so the pair results are read only
-    // after them and after the last step: only those steps keep them.
+    // after them and after the last step: only those steps keep them. The second
+    // half-kick comes with the forces: walls and servos below read no particle velocity.
     const bool checked = (steps_ + 1) % kFiniteCheckEvery == 0 || s + 1 == count;
-    computeForces(checked);
+    computeForces(checked, 0.5 * dt);
     // Work of the moving walls on the particles over the step (trapezoid rule: exact
     // for a force growing linearly, as when a wall first touches a particle).
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -349,11 +349,6 @@ StepStatus Simulation::step(std::int64_t count) {
       wall_work_gross_ += std::abs(work);
     }
     driveServoWalls();
-    if (parallel) {
-      forEachThreadRun(kick);
-    } else {
-      kick(0, n);
-    }
     time_ += dt;
     ++steps_;
     if (checked) {

@@ -202,10 +202,14 @@ class Simulation {
   // contacts afterwards. The gather always needs them; on one thread, where the pair loop
   // adds the forces itself, only the steps after which they may be read do, which spares
   // most of its stores.
-  void computeForces(bool keep_pair_results = true);
+  // kick_dt: when > 0, each particle's velocities are then kicked by its new force and
+  // torque over that time (s), in the same pass (the step's second half-kick).
+  void computeForces(bool keep_pair_results = true, double kick_dt = 0.0);
   template <bool Friction, bool Damping, bool Rolling, bool Gravity>
-  void computeForcesFor(bool keep_pair_results);
-  bool needsRebuild() const;
+  void computeForcesFor(bool keep_pair_results, double kick_dt);
+  // Whether a particle or wall has moved far enough since the last build to need a new
+  // list; `moved2` is the largest squared particle displacement since then (m^2).
+  bool needsRebuild(double moved2) const;
   // On several threads: each thread runs every phase (a callable taking a run of
   // particles [first, last)) on its own run, the phases separated by barriers; the runs
   // follow the threads' measured speeds (shares_).
@@ -264,6 +268,8 @@ class Simulation {
   std::vector<double> wall_fn_, wall_overlap_;
   std::vector<Vec3> wall_particle_force_;
   std::vector<Vec3> built_at_;  // positions at the last list build
+  // Per thread, the largest squared displacement since then of its particles (m^2).
+  std::vector<double> moved2_;
   double skin_ = 0.0;
   // The pairs with a gap below kCandidateSkins skins when last searched, and the
   // positions then: each list build keeps those within the skin, until a particle has

@@ -83,9 +83,9 @@ ContactFeatures contactFeatures(const SimulationSettings& s) {
   return f;
 }
 
-void Simulation::computeForces(bool keep_pair_results) {
+void Simulation::computeForces(bool keep_pair_results, double kick_dt) {
   // One instantiation per combination of features, chosen once per step.
-  using Kernel = void (Simulation::*)(bool);
+  using Kernel = void (Simulation::*)(bool, double);
   static constexpr Kernel kernels[16] = {
       &Simulation::computeForcesFor<false, false, false, false>,
       &Simulation::computeForcesFor<false, false, false, true>,
@@ -106,7 +106,7 @@ void Simulation::computeForces(bool keep_pair_results) {
   };
   const ContactFeatures& f = features_;
   (this->*kernels[(f.friction ? 8 : 0) + (f.damping ? 4 : 0) + (f.rolling ? 2 : 0) +
-                  (f.gravity ? 1 : 0)])(keep_pair_results);
+                  (f.gravity ? 1 : 0)])(keep_pair_results, kick_dt);
 }
 
 std::int64_t Simulation::firstPairOf(std::size_t i) const {
@@ -117,7 +117,7 @@ std::int64_t Simulation::firstPairOf(std::size_t i) const {
 }
 
 template <bool Friction, bool Damping, bool Rolling, bool Gravity>
-void Simulation::computeForcesFor(bool keep_pair_results) {
+void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
   const std::size_t n = p_.size();
   const double dt = settings_.dt;
   const ContactParameters& pp = settings_.particle;
@@ -303,6 +303,12 @@ void Simulation::computeForcesFor(bool keep_pair_results) {
       }
       force_[i] = f;
       torque_[i] = t;
+      // The step's second half-kick while f and t are at hand (the same operations as a
+      // pass of its own).
+      if (kick_dt > 0.0) {
+        p_.velocity[i] += kick_dt * inv_mass_[i] * f;
+        p_.angular_velocity[i] += kick_dt * inv_inertia_[i] * t;
+      }
     }
   };
   if (n > kParallelFrom && !scatter) {

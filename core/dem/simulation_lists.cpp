@@ -245,19 +245,14 @@ void Simulation::deriveListArrays() {
   }
 }
 
-bool Simulation::needsRebuild() const {
+bool Simulation::needsRebuild(double moved2) const {
   const double limit = 0.25 * skin_ * skin_;  // half the skin, squared
   // A wall that moved half the skin towards a particle may close a gap of the skin with
   // it (the particle moving the other half).
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     if (wallShift(walls_[w], walls_built_at_[w]) > 0.5 * skin_) return true;
   }
-  const std::size_t n = p_.size();
-  double worst = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : worst) if (n > kParallelFrom)
-  for (std::size_t i = 0; i < n; ++i)
-    worst = std::max(worst, (p_.position[i] - built_at_[i]).squaredNorm());
-  return worst > limit;
+  return moved2 > limit;
 }
 
 }  // namespace soilfabric::dem
