@@ -117,7 +117,7 @@ void Simulation::buildNeighbourList() {
     candidates_built_at_ = p_.position;
   }
   const std::size_t m = candidates_.size();
-  constexpr std::size_t kFilterChunk = 16384;
+  constexpr std::size_t kFilterChunk = 4096;
   const std::size_t chunks = (m + kFilterChunk - 1) / kFilterChunk;
   std::vector<std::vector<Pair>> kept(chunks);
 #pragma omp parallel for schedule(static) if (m > kFilterChunk)
@@ -136,16 +136,24 @@ void Simulation::buildNeighbourList() {
   std::vector<Pair> pairs;
   pairs.reserve(total);
   for (const std::vector<Pair>& f : kept) pairs.insert(pairs.end(), f.begin(), f.end());
-  // Carry tangential springs over from the old list (both sorted: one merge).
-  std::vector<Vec3> shear(pairs.size(), Vec3::Zero()), rolling(pairs.size(), Vec3::Zero());
-  std::size_t old = 0;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    while (old < pairs_.size() && (pairs_[old].i < pairs[k].i ||
-                                   (pairs_[old].i == pairs[k].i && pairs_[old].j < pairs[k].j)))
-      ++old;
-    if (old < pairs_.size() && pairs_[old].i == pairs[k].i && pairs_[old].j == pairs[k].j) {
-      shear[k] = shear_[old];
-      rolling[k] = rolling_[old];
+  // Carry tangential springs over from the old list (both sorted: a merge per chunk of
+  // the new list, each starting where its first pair would be in the old one).
+  std::vector<Vec3> shear(pairs.size()), rolling(pairs.size());
+  const auto before = [](const Pair& a, const Pair& b) {
+    return a.i < b.i || (a.i == b.i && a.j < b.j);
+  };
+  const std::size_t merges = (pairs.size() + kFilterChunk - 1) / kFilterChunk;
+#pragma omp parallel for schedule(static) if (pairs.size() > kFilterChunk)
+  for (std::size_t c = 0; c < merges; ++c) {
+    const std::size_t first = c * kFilterChunk, end = std::min(pairs.size(), first + kFilterChunk);
+    auto old = static_cast<std::size_t>(
+        std::lower_bound(pairs_.begin(), pairs_.end(), pairs[first], before) - pairs_.begin());
+    for (std::size_t k = first; k < end; ++k) {
+      while (old < pairs_.size() && before(pairs_[old], pairs[k])) ++old;
+      const bool carried =
+          old < pairs_.size() && pairs_[old].i == pairs[k].i && pairs_[old].j == pairs[k].j;
+      shear[k] = carried ? shear_[old] : Vec3::Zero();
+      rolling[k] = carried ? rolling_[old] : Vec3::Zero();
     }
   }
   pairs_ = std::move(pairs);
@@ -213,10 +221,6 @@ void Simulation::deriveListArrays() {
   // negative overlap, so the force loop clears them if it finds the pair apart; every
   // other pair at 0 has zero springs, and an apart pair costs no spring reads.
   pair_overlap_.resize(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const bool springs = shear_[k] != Vec3::Zero() || rolling_[k] != Vec3::Zero();
-    pair_overlap_[k] = springs ? kSpringsCarried : 0.0;
-  }
   // Damping depends on the pair's masses only: computed here, not at every step (the
   // restitution conversion is solved once per law).
   pair_m_eff_.resize(m);
@@ -224,6 +228,8 @@ void Simulation::deriveListArrays() {
   const NormalDamping damping(settings_.particle);
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::size_t k = 0; k < m; ++k) {
+    const bool springs = shear_[k] != Vec3::Zero() || rolling_[k] != Vec3::Zero();
+    pair_overlap_[k] = springs ? kSpringsCarried : 0.0;
     const auto i = static_cast<std::size_t>(pairs_[k].i), j = static_cast<std::size_t>(pairs_[k].j);
     pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
     pair_gn_[k] = damping(pair_m_eff_[k]);
