@@ -14,6 +14,28 @@ namespace soilfabric::dem {
 using detail::kParallelFrom;
 using detail::kSpringsCarried;
 
+namespace {
+
+// A list made chunk by chunk in parallel, produce(first, end, out) appending what items
+// [first, end) give, the chunks joined in order: the same list whatever the thread count.
+template <typename Item, typename Produce>
+std::vector<Item> joinedChunks(std::size_t items, std::size_t chunk, bool parallel,
+                               Produce&& produce) {
+  const std::size_t chunks = (items + chunk - 1) / chunk;
+  std::vector<std::vector<Item>> parts(chunks);
+#pragma omp parallel for schedule(dynamic) if (parallel)
+  for (std::size_t c = 0; c < chunks; ++c)
+    produce(c * chunk, std::min(items, (c + 1) * chunk), parts[c]);
+  std::size_t total = 0;
+  for (const std::vector<Item>& part : parts) total += part.size();
+  std::vector<Item> joined;
+  joined.reserve(total);
+  for (const std::vector<Item>& part : parts) joined.insert(joined.end(), part.begin(), part.end());
+  return joined;
+}
+
+}  // namespace
+
 // Neighbours in space become neighbours in memory: particles sorted by the cell (one
 // largest diameter wide) they start in, z slowest. Ids are kept in id_of_.
 void Simulation::orderByCell() {
@@ -49,8 +71,7 @@ void Simulation::orderByCell() {
 
 std::vector<Simulation::Pair> Simulation::searchPairs(double extra) const {
   const std::size_t n = p_.size();
-  std::vector<Pair> pairs;
-  if (n < 2) return pairs;
+  if (n < 2) return {};
   Vec3 lo = p_.position[0], hi = p_.position[0];
   for (const Vec3& x : p_.position) {
     lo = lo.cwiseMin(x);
@@ -67,30 +88,23 @@ std::vector<Simulation::Pair> Simulation::searchPairs(double extra) const {
   // size. Small ones share the search evenly between threads (4,096 particles a chunk
   // gave 10,000 grains three chunks, split 2:1 between two threads).
   constexpr std::size_t kSearchChunk = 512;
-  const std::size_t chunks = (n + kSearchChunk - 1) / kSearchChunk;
-  std::vector<std::vector<Pair>> found(chunks);
-#pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
-  for (std::size_t c = 0; c < chunks; ++c) {
-    std::vector<Pair>& out = found[c];
-    for (std::size_t i = c * kSearchChunk, end = std::min(n, i + kSearchChunk); i < end; ++i) {
-      const Vec3& pi = p_.position[i];
-      const auto id = static_cast<std::int32_t>(i);
-      const std::size_t first = out.size();
-      const auto partner = [&](std::int32_t j, const Vec3& pj, double rj) {
-        const double reach = p_.radius[i] + rj + extra;
-        if ((pj - pi).squaredNorm() < reach * reach) out.push_back({id, j});
-        return true;
-      };
-      grid.forEachNearAbove(pi, p_.radius[i] + extra, id, partner);
-      std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
-                [](const Pair& x, const Pair& y) { return x.j < y.j; });
-    }
-  }
-  std::size_t total = 0;
-  for (const std::vector<Pair>& f : found) total += f.size();
-  pairs.reserve(total);
-  for (const std::vector<Pair>& f : found) pairs.insert(pairs.end(), f.begin(), f.end());
-  return pairs;
+  return joinedChunks<Pair>(
+      n, kSearchChunk, n > kParallelFrom,
+      [&](std::size_t first, std::size_t end, std::vector<Pair>& out) {
+        for (std::size_t i = first; i < end; ++i) {
+          const Vec3& pi = p_.position[i];
+          const auto id = static_cast<std::int32_t>(i);
+          const std::size_t listed = out.size();
+          const auto partner = [&](std::int32_t j, const Vec3& pj, double rj) {
+            const double reach = p_.radius[i] + rj + extra;
+            if ((pj - pi).squaredNorm() < reach * reach) out.push_back({id, j});
+            return true;
+          };
+          grid.forEachNearAbove(pi, p_.radius[i] + extra, id, partner);
+          std::sort(out.begin() + static_cast<std::ptrdiff_t>(listed), out.end(),
+                    [](const Pair& x, const Pair& y) { return x.j < y.j; });
+        }
+      });
 }
 
 bool Simulation::candidatesCover() const {
@@ -116,26 +130,18 @@ void Simulation::buildNeighbourList() {
     candidates_ = searchPairs(kCandidateSkins * skin_);
     candidates_built_at_ = p_.position;
   }
-  const std::size_t m = candidates_.size();
   constexpr std::size_t kFilterChunk = 4096;
-  const std::size_t chunks = (m + kFilterChunk - 1) / kFilterChunk;
-  std::vector<std::vector<Pair>> kept(chunks);
-#pragma omp parallel for schedule(static) if (m > kFilterChunk)
-  for (std::size_t c = 0; c < chunks; ++c) {
-    std::vector<Pair>& out = kept[c];
-    for (std::size_t k = c * kFilterChunk, end = std::min(m, k + kFilterChunk); k < end; ++k) {
-      const auto i = static_cast<std::size_t>(candidates_[k].i),
-                 j = static_cast<std::size_t>(candidates_[k].j);
-      const double reach = p_.radius[i] + p_.radius[j] + skin_;
-      if ((p_.position[j] - p_.position[i]).squaredNorm() < reach * reach)
-        out.push_back(candidates_[k]);
-    }
-  }
-  std::size_t total = 0;
-  for (const std::vector<Pair>& f : kept) total += f.size();
-  std::vector<Pair> pairs;
-  pairs.reserve(total);
-  for (const std::vector<Pair>& f : kept) pairs.insert(pairs.end(), f.begin(), f.end());
+  std::vector<Pair> pairs =
+      joinedChunks<Pair>(candidates_.size(), kFilterChunk, candidates_.size() > kFilterChunk,
+                         [&](std::size_t first, std::size_t end, std::vector<Pair>& out) {
+                           for (std::size_t k = first; k < end; ++k) {
+                             const auto i = static_cast<std::size_t>(candidates_[k].i),
+                                        j = static_cast<std::size_t>(candidates_[k].j);
+                             const double reach = p_.radius[i] + p_.radius[j] + skin_;
+                             if ((p_.position[j] - p_.position[i]).squaredNorm() < reach * reach)
+                               out.push_back(candidates_[k]);
+                           }
+                         });
   // Carry tangential springs over from the old list (both sorted: a merge per chunk of
   // the new list, each starting where its first pair would be in the old one).
   std::vector<Vec3> shear(pairs.size()), rolling(pairs.size());
