@@ -212,7 +212,8 @@ class Simulation {
   bool needsRebuild(double moved2) const;
   // On several threads: each thread runs every phase (a callable taking a run of
   // particles [first, last)) on its own run, the phases separated by barriers; the runs
-  // follow the threads' measured speeds (shares_).
+  // follow the threads' measured speeds, the last phase's by shares_ (the particle
+  // passes), the phases before it by lead_shares_ (the pairs).
   template <typename... Phases>
   void forEachThreadRun(Phases&&... phases);
   // The first listed pair whose first particle is i or later (pairs_ is sorted by i).
@@ -224,6 +225,7 @@ class Simulation {
   SimulationSettings settings_;
   std::optional<double> made_particle_restitution_, made_wall_restitution_;  // as constructed
   ThreadShares shares_;              // each thread's run of particles
+  ThreadShares lead_shares_;         // the same for the phases before a run's last (the pairs)
   bool use_pair_kernel_ = false;     // the AVX-512 pair law (pair_kernel.hpp) runs the pairs
   ContactFeatures features_;         // what the force loop computes, from settings_ and damping
   ParticleSet p_;                    // in cell order (memory locality), not id order
