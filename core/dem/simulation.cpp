@@ -313,8 +313,8 @@ StepStatus Simulation::step(std::int64_t count) {
   const std::size_t n = p_.size();
   const bool parallel = n > kParallelFrom && omp_get_max_threads() > 1;
   for (std::int64_t s = 0; s < count; ++s) {
-    // Each thread moves the particles it computes the forces of (forEachThreadRun):
-    // their data stays in its core's cache. The drift also finds how far the particles
+    // Each thread moves the particles whose forces it sums (forEachThreadRun's particle
+    // split): their data stays in its core's cache. The drift also finds how far the particles
     // have moved since the list was built, per thread.
     moved2_.assign(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)), 0.0);
     const auto kickAndDrift = [&](std::size_t first, std::size_t last) {

@@ -2,7 +2,8 @@
 /// \file
 /// Simulation::forEachThreadRun, shared by the force loops (simulation_forces.cpp) and the
 /// integration (simulation.cpp): each thread runs every phase on its own run of particles,
-/// the runs sized by the threads' measured speeds (thread_shares.hpp).
+/// the runs sized by the threads' measured speeds (thread_shares.hpp): the particle passes
+/// by one split, the pair phase before them by a split of its own.
 
 #include <omp.h>
 
