@@ -79,7 +79,7 @@ add_library(soilfabric_core STATIC
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_sources(soilfabric_core PRIVATE dem/pair_kernel_avx512.cpp)
   set_source_files_properties(dem/pair_kernel_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
+    COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mavx512vl;-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 else()
   target_sources(soilfabric_core PRIVATE dem/pair_kernel_none.cpp)
 endif()

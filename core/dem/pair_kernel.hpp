@@ -39,7 +39,7 @@ struct PairKernelArrays {
   bool rolling_active;        ///< beta > 0: the rolling spring works (else the moment is 0)
 };
 
-/// Whether this processor runs the kernel (AVX-512 F and DQ).
+/// Whether this processor runs the kernel (AVX-512 F, DQ and VL).
 bool pairKernelAvailable();
 
 /// The law for pairs [begin, end): for a touching pair its overlap, updated springs, (with
