@@ -317,9 +317,9 @@ StepStatus Simulation::step(std::int64_t count) {
     // split): their data stays in its core's cache. The drift also finds how far the particles
     // have moved since the list was built, per thread.
     moved2_.assign(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)), 0.0);
-    const auto kickAndDrift = [&](std::size_t first, std::size_t last) {
+    const auto kickAndDrift = [&](const ThreadRun& run) {
       double moved2 = 0.0;
-      for (std::size_t i = first; i < last; ++i) {
+      for (std::size_t i = run.first; i < run.last; ++i) {
         p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
         p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
         p_.position[i] += dt * p_.velocity[i];
@@ -330,7 +330,8 @@ StepStatus Simulation::step(std::int64_t count) {
     if (parallel) {
       forEachThreadRun(kickAndDrift);
     } else {
-      kickAndDrift(0, n);
+      const std::size_t whole[] = {0, n};
+      kickAndDrift(ThreadRun{0, n, 0, whole});
     }
     wall_force_before_ = wall_force_;
     for (Wall& w : walls_) w.point += dt * w.velocity;
@@ -469,10 +470,10 @@ std::size_t Simulation::memoryBytes() const {
                   bytesOf(p_.fabric) + bytesOf(p_.fixed);
   b += bytesOf(id_of_) + bytesOf(mass_) + bytesOf(inv_mass_) + bytesOf(inv_inertia_) +
        bytesOf(force_) + bytesOf(torque_) + bytesOf(wall_gn_) + bytesOf(built_at_) +
-       bytesOf(incidence_offset_);
+       bytesOf(second_offset_) + bytesOf(reach_up_to_);
   b += bytesOf(pairs_) + bytesOf(shear_) + bytesOf(rolling_) + bytesOf(pair_result_) +
        bytesOf(pair_rolling_moment_) + bytesOf(pair_fn_) + bytesOf(pair_overlap_) +
-       bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(incidence_pair_);
+       bytesOf(pair_m_eff_) + bytesOf(pair_gn_) + bytesOf(second_pair_);
   b += bytesOf(wall_shear_) + bytesOf(wall_rolling_) + bytesOf(wall_fn_) + bytesOf(wall_overlap_) +
        bytesOf(wall_particle_force_) + bytesOf(wall_near_offset_) + bytesOf(wall_near_) +
        bytesOf(wall_owner_) + bytesOf(walls_built_at_) + bytesOf(candidates_) +

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -197,10 +198,10 @@ class Simulation {
   // given, from per-slot arrays of n * walls, slot i * walls + w: a checkpoint's).
   void buildWallList(double reach, const std::vector<Vec3>* slot_shear = nullptr,
                      const std::vector<Vec3>* slot_rolling = nullptr);
-  void deriveListArrays();  // per-pair masses, damping and incidence lists from pairs_
+  void deriveListArrays();  // per-pair masses and damping, and the lists by particle, from pairs_
   // keep_pair_results: whether pair_result_ and pair_fn_ must hold this computation's
-  // contacts afterwards. The gather always needs them; on one thread, where the pair loop
-  // adds the forces itself, only the steps after which they may be read do, which spares
+  // contacts afterwards. The pair loop adds the forces itself, so only the steps after
+  // which they may be read need them (and the heads and tails of the threads' runs), which spares
   // most of its stores.
   // kick_dt: when > 0, each particle's velocities are then kicked by its new force and
   // torque over that time (s), in the same pass (the step's second half-kick).
@@ -210,12 +211,18 @@ class Simulation {
   // Whether a particle or wall has moved far enough since the last build to need a new
   // list; `moved2` is the largest squared particle displacement since then (m^2).
   bool needsRebuild(double moved2) const;
-  // On several threads: each thread runs every phase (a callable taking a run of
-  // particles [first, last)) on its own run, the phases separated by barriers; the runs
-  // follow the threads' measured speeds, the last phase's by shares_ (the particle
-  // passes), the phases before it by lead_shares_ (the pairs).
+  // On several threads: each thread runs every phase (a callable taking a ThreadRun) on
+  // its own run of particles, the phases separated by barriers; the runs
+  // follow the threads' measured speeds (shares_, on the phases' summed time).
   template <typename... Phases>
   void forEachThreadRun(Phases&&... phases);
+  // One thread's run of particles, [first, last), and where all the runs are: run r is
+  // [bounds[r], bounds[r + 1]).
+  struct ThreadRun {
+    std::size_t first, last;
+    int index;
+    std::span<const std::size_t> bounds;
+  };
   // The first listed pair whose first particle is i or later (pairs_ is sorted by i).
   std::int64_t firstPairOf(std::size_t i) const;
   void driveServoWalls();
@@ -225,7 +232,6 @@ class Simulation {
   SimulationSettings settings_;
   std::optional<double> made_particle_restitution_, made_wall_restitution_;  // as constructed
   ThreadShares shares_;              // each thread's run of particles
-  ThreadShares lead_shares_;         // the same for the phases before a run's last (the pairs)
   bool use_pair_kernel_ = false;     // the AVX-512 pair law (pair_kernel.hpp) runs the pairs
   ContactFeatures features_;         // what the force loop computes, from settings_ and damping
   ParticleSet p_;                    // in cell order (memory locality), not id order
@@ -258,7 +264,9 @@ class Simulation {
   std::vector<double> pair_m_eff_, pair_gn_;  // effective mass (kg) and normal damping (1/s)
   std::vector<double> wall_gn_;               // normal damping of each particle on a wall (1/s)
   // Per particle, the pairs it is in (CSR), for a fixed-order sum.
-  std::vector<std::int32_t> incidence_offset_, incidence_pair_;
+  // second_pair_[second_offset_[i] ..]: the pairs whose second particle is i, in list order.
+  std::vector<std::int32_t> second_offset_, second_pair_;
+  std::vector<std::int32_t> reach_up_to_;  // largest second particle of the pairs of 0..i
   // Walls each particle may touch before the next list build (gap below the skin), in
   // wall order (CSR): most particles are far from every wall and skip the wall loop.
   std::vector<std::int32_t> wall_near_offset_;

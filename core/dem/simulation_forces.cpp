@@ -1,6 +1,7 @@
 // The Simulation's forces: the linear contact law, the force loops instantiated per
 // contact feature set, and the wall totals.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include <omp.h>
@@ -121,20 +122,15 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
   const std::size_t n = p_.size();
   const double dt = settings_.dt;
   const ContactParameters& pp = settings_.particle;
-  const auto m = static_cast<std::int64_t>(pairs_.size());
-  // On one thread the pair loop (scalar, or the AVX-512 kernel) adds each pair's force to
-  // both particles at once (Newton's third law), which saves the particle loop's gather. The pairs
-  // are taken in list order, the order in which the gather visits a particle's pairs, so the sums
-  // are bit for bit the same as with several threads (identicalForOneTwoAndFourThreads).
+  // Each thread owns a run of particles and the pairs whose first particle is in it (the
+  // list is sorted by it), and the pair loop (scalar, or the AVX-512 kernel) adds each
+  // pair's force to both particles at once (Newton's third law). Every particle so sums
+  // its pairs in list order, with one thread or many, to the bit
+  // (identicalForOneTwoAndFourThreads). A run's tail, from its first particle with a
+  // partner in a later run, is computed before a barrier and its results added after it,
+  // to the second particle by that particle's owner: those pairs come first in its sums
+  // (their first particles are in earlier runs), so the owner starts its sums with them.
   const bool kernel = Friction && Damping && use_pair_kernel_;
-  const bool scatter = n <= kParallelFrom || omp_get_max_threads() == 1;
-  const bool keep = !scatter || keep_pair_results;
-  if (scatter) {
-    for (std::size_t i = 0; i < n; ++i) {
-      force_[i] = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero());
-      torque_[i].setZero();
-    }
-  }
   // Vec3 is three doubles, PairResult six and Pair two ints, without padding (the
   // kernel reads them as such).
   static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(PairResult) == 2 * sizeof(Vec3) &&
@@ -153,8 +149,8 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
                                 .fn = pair_fn_.data(),
                                 .result = doubles(pair_result_),
                                 .rolling_moment = doubles(pair_rolling_moment_),
-                                .force = scatter ? doubles(force_) : nullptr,
-                                .torque = scatter ? doubles(torque_) : nullptr,
+                                .force = doubles(force_),
+                                .torque = doubles(torque_),
                                 .kn = pp.kn,
                                 .kt = pp.kt,
                                 .gt = pp.gt,
@@ -163,13 +159,17 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
                                 .kr = pp.beta * pp.kt,
                                 .eta_mu = pp.eta * pp.mu,
                                 .tension = pp.tension,
-                                .keep = keep,
+                                .keep = keep_pair_results,
                                 .rolling = Rolling,
                                 .rolling_active = Rolling && pp.beta > 0.0};
-  // The pairs [first, last): their forces, springs and (when kept) results.
-  const auto pairRun = [&](std::int64_t first, std::int64_t last) {
+  // The pairs [first, last): their springs, their forces added to both particles
+  // (add_both) and their results kept (store).
+  const auto pairRun = [&](std::int64_t first, std::int64_t last, bool add_both, bool store) {
     if (kernel) {
-      pairKernel(arrays, first, last);
+      PairKernelArrays run = arrays;
+      if (!add_both) run.force = run.torque = nullptr;
+      run.keep = store;
+      pairKernel(run, first, last);
       return;
     }
     // Plain pointers: the stores to forces and springs cannot then be taken to move the
@@ -187,7 +187,6 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
     // the law's stiffness or the step.
     const ContactParameters law = pp;
     const double step = dt;
-    const bool add_both = scatter, store = keep;
     for (std::int64_t k = first; k < last; ++k) {
       const auto kk = static_cast<std::size_t>(k);
       const auto i = static_cast<std::size_t>(pairs[kk].i),
@@ -246,78 +245,153 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
       }
     }
   };
-  const ContactParameters& wp = settings_.wall;
-  const std::size_t walls = walls_.size();
-  // The particles [first, last): their pairs' forces gathered, their walls' added.
-  const auto particleRun = [&](std::size_t first, std::size_t last) {
+  // The results of the pairs [first, last), computed already, added as the pair loop
+  // would have: to the first particle, and to the second if it is in the run.
+  const auto addComputed = [&](std::int64_t first, std::int64_t last, std::size_t run_end) {
+    for (std::int64_t k = first; k < last; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      if (!(pair_overlap_[kk] > 0.0)) continue;  // apart: the pair loop adds nothing
+      const auto i = static_cast<std::size_t>(pairs_[kk].i),
+                 j = static_cast<std::size_t>(pairs_[kk].j);
+      const PairResult& r = pair_result_[kk];
+      force_[i] += r.force;
+      if (Friction) torque_[i] -= p_.radius[i] * r.lever;
+      if (Rolling) torque_[i] += pair_rolling_moment_[kk];
+      if (j >= run_end) continue;
+      force_[j] -= r.force;
+      if (Friction) torque_[j] -= p_.radius[j] * r.lever;
+      if (Rolling) torque_[j] -= pair_rolling_moment_[kk];
+    }
+  };
+  // The particles [first, last): their sums started, with the pairs of earlier runs
+  // (before pair `begin`) in which they are the second particle.
+  const auto startSums = [&](std::size_t first, std::size_t last, std::int64_t begin) {
     for (std::size_t i = first; i < last; ++i) {
-      Vec3 f = scatter   ? force_[i]
-               : Gravity ? Vec3(mass_[i] * settings_.gravity)
-                         : Vec3(Vec3::Zero());
-      Vec3 t = scatter ? torque_[i] : Vec3(Vec3::Zero());
-      // Fixed order: the pairs of i as listed (added above when scattering), then the walls.
-      for (std::int32_t e = scatter ? incidence_offset_[i + 1] : incidence_offset_[i];
-           e < incidence_offset_[i + 1]; ++e) {
-        // i is the pair's first particle (code k) or its second (~k), which takes the
-        // reaction. Adding (-1 x) is subtracting x, to the bit: no branch to mispredict.
-        const std::int32_t code = incidence_pair_[static_cast<std::size_t>(e)];
-        const auto k = static_cast<std::size_t>(code >= 0 ? code : ~code);
-        const double side = code >= 0 ? 1.0 : -1.0;
+      Vec3 f = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero());
+      Vec3 t = Vec3::Zero();
+      for (std::int32_t e = second_offset_[i]; begin > 0 && e < second_offset_[i + 1]; ++e) {
+        const auto k = static_cast<std::size_t>(second_pair_[static_cast<std::size_t>(e)]);
+        if (static_cast<std::int64_t>(k) >= begin) break;  // listed in increasing order
+        if (!(pair_overlap_[k] > 0.0)) continue;
         const PairResult& r = pair_result_[k];
-        f += side * r.force;
+        f -= r.force;
         if (Friction) t -= p_.radius[i] * r.lever;
-        if (Rolling) t += side * pair_rolling_moment_[k];
-      }
-      for (std::int32_t e = wall_near_offset_[i]; e < wall_near_offset_[i + 1]; ++e) {
-        const auto slot = static_cast<std::size_t>(e);
-        const Wall& wall = walls_[wall_near_[slot]];
-        const WallTouch touch = touchWall(wall, p_.position[i], p_.radius[i]);
-        const double overlap = touch.overlap;
-        if (overlap <= 0.0) {
-          // Most particles touch no wall: their slots are zero already (cleared when they
-          // last let go; springs may come from a checkpoint), so only an opening contact is.
-          const bool springs = (Friction && wall_shear_[slot] != Vec3::Zero()) ||
-                               (Rolling && wall_rolling_[slot] != Vec3::Zero());
-          if (wall_overlap_[slot] != 0.0 || springs) {
-            wall_shear_[slot].setZero();
-            wall_rolling_[slot].setZero();
-            wall_fn_[slot] = wall_overlap_[slot] = 0.0;
-            wall_particle_force_[slot].setZero();
-          }
-          continue;
-        }
-        const Vec3& normal = touch.normal;
-        const Vec3 arm = -p_.radius[i] * normal;
-        const Vec3 v_rel = p_.velocity[i] + p_.angular_velocity[i].cross(arm) - wall.velocity;
-        const ContactForce c = linearContact<Friction, Damping>(
-            normal, overlap, v_rel, mass_[i], wall_gn_[i], wp, dt, wall_shear_[slot]);
-        f += c.force;
-        if (Friction) t += arm.cross(c.force - c.fn * normal);
-        if (Rolling && wp.beta > 0.0) {
-          t += rollingMoment(normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
-                             wp.eta * wp.mu, dt, wall_rolling_[slot]);
-        }
-        wall_fn_[slot] = c.fn;
-        wall_overlap_[slot] = overlap;
-        wall_particle_force_[slot] = c.force;
+        if (Rolling) t -= pair_rolling_moment_[k];
       }
       force_[i] = f;
       torque_[i] = t;
-      // The step's second half-kick while f and t are at hand (the same operations as a
-      // pass of its own).
-      if (kick_dt > 0.0) {
-        p_.velocity[i] += kick_dt * inv_mass_[i] * f;
-        p_.angular_velocity[i] += kick_dt * inv_inertia_[i] * t;
+    }
+  };
+  const ContactParameters& wp = settings_.wall;
+  const std::size_t walls = walls_.size();
+  // The particles [first, last): their walls' forces added, and the kick.
+  // Particle i's wall slots [first, last): their forces added to its sums.
+  const auto addWalls = [&](std::size_t i, std::int32_t first, std::int32_t last) {
+    Vec3 f = force_[i], t = torque_[i];
+    for (std::int32_t e = first; e < last; ++e) {
+      const auto slot = static_cast<std::size_t>(e);
+      const Wall& wall = walls_[wall_near_[slot]];
+      const WallTouch touch = touchWall(wall, p_.position[i], p_.radius[i]);
+      const double overlap = touch.overlap;
+      if (overlap <= 0.0) {
+        // Most particles touch no wall: their slots are zero already (cleared when they
+        // last let go; springs may come from a checkpoint), so only an opening contact is.
+        const bool springs = (Friction && wall_shear_[slot] != Vec3::Zero()) ||
+                             (Rolling && wall_rolling_[slot] != Vec3::Zero());
+        if (wall_overlap_[slot] != 0.0 || springs) {
+          wall_shear_[slot].setZero();
+          wall_rolling_[slot].setZero();
+          wall_fn_[slot] = wall_overlap_[slot] = 0.0;
+          wall_particle_force_[slot].setZero();
+        }
+        continue;
+      }
+      const Vec3& normal = touch.normal;
+      const Vec3 arm = -p_.radius[i] * normal;
+      const Vec3 v_rel = p_.velocity[i] + p_.angular_velocity[i].cross(arm) - wall.velocity;
+      const ContactForce c = linearContact<Friction, Damping>(
+          normal, overlap, v_rel, mass_[i], wall_gn_[i], wp, dt, wall_shear_[slot]);
+      f += c.force;
+      if (Friction) t += arm.cross(c.force - c.fn * normal);
+      if (Rolling && wp.beta > 0.0) {
+        t += rollingMoment(normal, p_.angular_velocity[i], p_.radius[i], c.fn, wp.beta * wp.kt,
+                           wp.eta * wp.mu, dt, wall_rolling_[slot]);
+      }
+      wall_fn_[slot] = c.fn;
+      wall_overlap_[slot] = overlap;
+      wall_particle_force_[slot] = c.force;
+    }
+    force_[i] = f;
+    torque_[i] = t;
+  };
+  // The particles [first, last): their walls' forces added, and the step's second
+  // half-kick while their sums are at hand (the same operations as a pass of its own).
+  const auto particleRun = [&](std::size_t first, std::size_t last) {
+    // Plain pointers, as in the pair loop: the stores cannot move the arrays.
+    const std::int32_t* near = wall_near_offset_.data();
+    const Vec3 *force = force_.data(), *torque = torque_.data();
+    Vec3 *velocity = p_.velocity.data(), *spin = p_.angular_velocity.data();
+    const double *inv_mass = inv_mass_.data(), *inv_inertia = inv_inertia_.data();
+    const double kick = kick_dt;
+    for (std::size_t i = first; i < last; ++i) {
+      if (near[i] != near[i + 1]) addWalls(i, near[i], near[i + 1]);
+      if (kick > 0.0) {
+        velocity[i] += kick * inv_mass[i] * force[i];
+        spin[i] += kick * inv_inertia[i] * torque[i];
       }
     }
   };
-  if (n > kParallelFrom && !scatter) {
-    forEachThreadRun([&](std::size_t first,
-                         std::size_t last) { pairRun(firstPairOf(first), firstPairOf(last)); },
-                     particleRun);
+  // A run's pairs: its tail (from the first particle with a partner beyond the run) and
+  // its head are computed before the barrier and their results added after it (the
+  // tail's to the second particle only if it is in the run); the pairs between add their
+  // forces as they go.
+  const auto tailOf = [&](std::size_t first, std::size_t last) {
+    return static_cast<std::size_t>(
+        std::partition_point(reach_up_to_.begin() + static_cast<std::ptrdiff_t>(first),
+                             reach_up_to_.begin() + static_cast<std::ptrdiff_t>(last),
+                             [&](std::int32_t j) {  // -1: no partner yet
+                               return j < 0 || static_cast<std::size_t>(j) < last;
+                             }) -
+        reach_up_to_.begin());
+  };
+  // The heads fill the time until every run has its tail: each run, its tail done,
+  // computes its first pairs a chunk at a time until all tails are. A tail, with another
+  // run's particles in it, is slower than as many pairs of one's own, so heads sized in
+  // pairs left threads waiting; where the heads end changes no result.
+  constexpr std::int64_t kHeadChunk = 64;
+  std::atomic<int> tails_done{0};
+  std::vector<std::int64_t> head_end(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
+  const auto beforeBarrier = [&](const ThreadRun& run) {
+    const int runs = static_cast<int>(run.bounds.size()) - 1;
+    const std::int64_t begin = firstPairOf(run.first),
+                       tail = firstPairOf(tailOf(run.first, run.last)), end = firstPairOf(run.last);
+    pairRun(tail, end, false, true);
+    tails_done.fetch_add(1, std::memory_order_acq_rel);
+    std::int64_t head = begin;
+    while (head < tail && tails_done.load(std::memory_order_acquire) < runs) {
+      const std::int64_t next = std::min(head + kHeadChunk, tail);
+      pairRun(head, next, false, true);
+      head = next;
+    }
+    head_end[static_cast<std::size_t>(run.index)] = head;
+  };
+  const auto afterBarrier = [&](const ThreadRun& run) {
+    const std::int64_t begin = firstPairOf(run.first),
+                       head = head_end[static_cast<std::size_t>(run.index)],
+                       tail = firstPairOf(tailOf(run.first, run.last)), end = firstPairOf(run.last);
+    startSums(run.first, run.last, begin);
+    addComputed(begin, head, run.last);
+    pairRun(head, tail, true, keep_pair_results);
+    addComputed(tail, end, run.last);
+    particleRun(run.first, run.last);
+  };
+  if (n > kParallelFrom && omp_get_max_threads() > 1) {
+    forEachThreadRun(beforeBarrier, afterBarrier);
   } else {
-    pairRun(0, m);
-    particleRun(0, n);
+    const std::size_t whole[] = {0, n};
+    const ThreadRun run{0, n, 0, whole};  // one run: no head, no tail
+    beforeBarrier(run);
+    afterBarrier(run);
   }
   // Wall totals: per chunk of particles (in internal order) then over the chunks in
   // order, so the sums are the same for any thread count; only touching slots add. A

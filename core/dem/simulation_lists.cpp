@@ -240,20 +240,24 @@ void Simulation::deriveListArrays() {
     pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
     pair_gn_[k] = damping(pair_m_eff_[k]);
   }
-  // Incidence lists: pair k appears for i as k and for j as ~k (bitwise not).
-  incidence_offset_.assign(n + 1, 0);
-  for (const Pair& pr : pairs_) {
-    ++incidence_offset_[static_cast<std::size_t>(pr.i) + 1];
-    ++incidence_offset_[static_cast<std::size_t>(pr.j) + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) incidence_offset_[i + 1] += incidence_offset_[i];
-  incidence_pair_.assign(2 * m, 0);
-  std::vector<std::int32_t> fill(incidence_offset_.begin(), incidence_offset_.end() - 1);
+  // The pairs of each particle as their second, in list order, and the furthest partner
+  // of each particle or one before it (the list is sorted by the first).
+  second_offset_.assign(n + 1, 0);
+  for (const Pair& pr : pairs_) ++second_offset_[static_cast<std::size_t>(pr.j) + 1];
+  for (std::size_t i = 0; i < n; ++i) second_offset_[i + 1] += second_offset_[i];
+  second_pair_.assign(m, 0);
+  std::vector<std::int32_t> fill(second_offset_.begin(), second_offset_.end() - 1);
   for (std::size_t k = 0; k < m; ++k) {
-    incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].i)]++)] =
-        static_cast<std::int32_t>(k);
-    incidence_pair_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k].j)]++)] =
-        ~static_cast<std::int32_t>(k);
+    const auto j = static_cast<std::size_t>(pairs_[k].j);
+    second_pair_[static_cast<std::size_t>(fill[j]++)] = static_cast<std::int32_t>(k);
+  }
+  reach_up_to_.assign(n, -1);
+  std::int32_t furthest = -1;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (; k < m && static_cast<std::size_t>(pairs_[k].i) == i; ++k)
+      furthest = std::max(furthest, pairs_[k].j);
+    reach_up_to_[i] = furthest;
   }
 }
 
