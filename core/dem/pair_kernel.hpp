@@ -29,14 +29,16 @@ struct PairKernelArrays {
   double* fn;                 ///< normal force per pair (N)
   double* result;             ///< per pair: force on i (N), then n x tangential force (N)
   double* rolling_moment;     ///< per pair, on i (N m): written only with `rolling`
-  double* force;   ///< per particle (N): null, or each pair's force added to both (one thread)
-  double* torque;  ///< per particle (N m): with `force`, the pair torques added likewise
+  double* force;              ///< per particle (N): null, or each pair's force added to both
+  double* torque;             ///< per particle (N m): with `force`, the pair torques added likewise
+  std::int64_t second_below;  ///< with `force`: added to the second particle only below this
   double kn, kt, gt, mu, dt;  ///< the law (N/m, N/m, 1/s, -, s)
   double kr, eta_mu;          ///< rolling stiffness beta kt (N/m) and cap factor eta mu (-)
   bool tension;               ///< whether the normal force may pull
-  bool keep;                  ///< store touching pairs' results and normal forces
-  bool rolling;               ///< whether the loop has rolling resistance (moments written)
-  bool rolling_active;        ///< beta > 0: the rolling spring works (else the moment is 0)
+  bool keep;            ///< store touching pairs' results and normal forces (always with a second
+                        ///< particle at or above second_below, whose owner adds them)
+  bool rolling;         ///< whether the loop has rolling resistance (moments written)
+  bool rolling_active;  ///< beta > 0: the rolling spring works (else the moment is 0)
 };
 
 /// Whether this processor runs the kernel (AVX-512 F, DQ and VL).
@@ -44,8 +46,9 @@ bool pairKernelAvailable();
 
 /// The law for pairs [begin, end): for a touching pair its overlap, updated springs, (with
 /// `rolling`) rolling moment, (with `keep`) result and normal force, and (with `force`)
-/// its force and torques added to both particles in list order; a pair that parted since
-/// its last computation gets zeros in all of them.
+/// its force and torques added to both particles in reverse list order (the order in which
+/// every particle sums its pairs, simulation_forces.cpp); a pair that parted since its last
+/// computation gets zeros in all of them.
 void pairKernel(const PairKernelArrays& a, std::int64_t begin, std::int64_t end);
 
 }  // namespace soilfabric::dem

@@ -104,9 +104,9 @@ inline V3 keepInPlane(V3 s, const V3& n) {
   return blend(tilted, s, _mm512_sqrt_pd(length2 / projected2) * s);
 }
 
-// One thread: each touching pair's force and torques added to both particles, lane by
-// lane in list order, as the scalar loop adds them (f_i += F, t_i -= r_i L, t_i += M,
-// f_j -= F, t_j -= r_j L, t_j -= M), instead of storing them for a gather.
+// Each touching pair's force and torques added to both particles (to the second only
+// below second_below), lane by lane in reverse list order, as the scalar loop adds them
+// (f_i += F, t_i -= r_i L, t_i += M, f_j -= F, t_j -= r_j L, t_j -= M).
 template <bool Rolling>
 inline void addToParticles(const PairKernelArrays& a, __mmask8 touch, const std::int32_t* first,
                            const std::int32_t* second, const V3& force, const V3& lever,
@@ -123,19 +123,21 @@ inline void addToParticles(const PairKernelArrays& a, __mmask8 touch, const std:
     _mm512_store_pd(m[1], moment.y);
     _mm512_store_pd(m[2], moment.z);
   }
-  for (int lane = 0; lane < 8; ++lane) {
+  for (int lane = 7; lane >= 0; --lane) {
     if (((touch >> lane) & 1u) == 0) continue;
     const std::int64_t pi = first[lane], pj = second[lane];
     double* fi = a.force + 3 * pi;
     double* ti = a.torque + 3 * pi;
-    double* fj = a.force + 3 * pj;
-    double* tj = a.torque + 3 * pj;
-    const double ri = a.radius[pi], rj = a.radius[pj];
+    const double ri = a.radius[pi];
     for (int c = 0; c < 3; ++c) fi[c] += f[c][lane];
     for (int c = 0; c < 3; ++c) ti[c] -= ri * l[c][lane];
     if (Rolling) {
       for (int c = 0; c < 3; ++c) ti[c] += m[c][lane];
     }
+    if (pj >= a.second_below) continue;
+    double* fj = a.force + 3 * pj;
+    double* tj = a.torque + 3 * pj;
+    const double rj = a.radius[pj];
     for (int c = 0; c < 3; ++c) fj[c] -= f[c][lane];
     for (int c = 0; c < 3; ++c) tj[c] -= rj * l[c][lane];
     if (Rolling) {
@@ -153,7 +155,9 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
   const __m512d kn = _mm512_set1_pd(a.kn), kt = _mm512_set1_pd(a.kt), mu = _mm512_set1_pd(a.mu),
                 dt = _mm512_set1_pd(a.dt), minus_kt = _mm512_set1_pd(-a.kt),
                 minus_gt = _mm512_set1_pd(-a.gt);
-  for (std::int64_t k = begin; k < end; k += 8) {
+  // From the last block of eight down, for the sums' order (pair_kernel.hpp).
+  for (std::int64_t k = end > begin ? begin + (end - begin - 1) / 8 * 8 : begin - 8; k >= begin;
+       k -= 8) {
     const std::int64_t left = end - k;
     const __mmask8 tail = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1u);
     const __mmask16 tail16 = left >= 8 ? __mmask16(0xFFFF) : __mmask16((1u << (2 * left)) - 1u);
@@ -257,8 +261,14 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
       for (int c = 0; c < 3; ++c) scatter(rolling + c, clear, lane3, zero);
     }
     store3(shear, span, blend(write, s_old, s_out));
-    // Results (and normal forces) of touching pairs only when kept; zeros for parted ones.
-    const __mmask8 result_write = a.keep ? write : clear;
+    // Results (and normal forces) of touching pairs when kept, and always those whose second
+    // particle is another run's (which adds them); zeros for parted ones.
+    const __mmask8 beyond =
+        a.force != nullptr
+            ? _mm256_cmp_epi32_mask(j, _mm256_set1_epi32(static_cast<std::int32_t>(a.second_below)),
+                                    _MM_CMPINT_NLT)
+            : __mmask8(0);
+    const __mmask8 result_write = a.keep ? write : clear | (write & beyond);
     if (result_write != 0) {
       scatter(result, result_write, lane6, force_out.x);
       scatter(result + 1, result_write, lane6, force_out.y);

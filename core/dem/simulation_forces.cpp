@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <thread>
 
 #include <omp.h>
 
@@ -124,12 +125,16 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
   const ContactParameters& pp = settings_.particle;
   // Each thread owns a run of particles and the pairs whose first particle is in it (the
   // list is sorted by it), and the pair loop (scalar, or the AVX-512 kernel) adds each
-  // pair's force to both particles at once (Newton's third law). Every particle so sums
-  // its pairs in list order, with one thread or many, to the bit
-  // (identicalForOneTwoAndFourThreads). A run's tail, from its first particle with a
-  // partner in a later run, is computed before a barrier and its results added after it,
-  // to the second particle by that particle's owner: those pairs come first in its sums
-  // (their first particles are in earlier runs), so the owner starts its sums with them.
+  // pair's force to both particles at once (Newton's third law), from the last pair down.
+  // Every particle so sums its pairs in reverse list order, with one thread or many, to
+  // the bit (identicalForOneTwoAndFourThreads):
+  // - a run's tail, from its first particle with a partner in a later run, comes first;
+  //   a partner there gets nothing, and its owner adds the tail's results to it when it
+  //   is done with its own pairs: those pairs (their first particles in earlier runs) come
+  //   last in its sums;
+  // - so no thread waits, as a rule: a tail is its run's first work, and the later runs'
+  //   last. (Forward order made a thread wait for the run before it, and a scheme with a
+  //   barrier after the tails was no faster.)
   const bool kernel = Friction && Damping && use_pair_kernel_;
   // Vec3 is three doubles, PairResult six and Pair two ints, without padding (the
   // kernel reads them as such).
@@ -151,6 +156,7 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
                                 .rolling_moment = doubles(pair_rolling_moment_),
                                 .force = doubles(force_),
                                 .torque = doubles(torque_),
+                                .second_below = static_cast<std::int64_t>(n),
                                 .kn = pp.kn,
                                 .kt = pp.kt,
                                 .gt = pp.gt,
@@ -162,12 +168,14 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
                                 .keep = keep_pair_results,
                                 .rolling = Rolling,
                                 .rolling_active = Rolling && pp.beta > 0.0};
-  // The pairs [first, last): their springs, their forces added to both particles
-  // (add_both) and their results kept (store).
-  const auto pairRun = [&](std::int64_t first, std::int64_t last, bool add_both, bool store) {
+  // The pairs [first, last), from the last down: their springs, their forces added to
+  // both particles (to the second only below second_below), and their results kept
+  // (store).
+  const auto pairRun = [&](std::int64_t first, std::int64_t last, std::size_t second_below,
+                           bool store) {
     if (kernel) {
       PairKernelArrays run = arrays;
-      if (!add_both) run.force = run.torque = nullptr;
+      run.second_below = static_cast<std::int64_t>(second_below);
       run.keep = store;
       pairKernel(run, first, last);
       return;
@@ -187,7 +195,7 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
     // the law's stiffness or the step.
     const ContactParameters law = pp;
     const double step = dt;
-    for (std::int64_t k = first; k < last; ++k) {
+    for (std::int64_t k = last - 1; k >= first; --k) {
       const auto kk = static_cast<std::size_t>(k);
       const auto i = static_cast<std::size_t>(pairs[kk].i),
                  j = static_cast<std::size_t>(pairs[kk].j);
@@ -231,55 +239,35 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
       if constexpr (Friction) result.lever = normal.cross(c.force - c.fn * normal);
       if (Rolling) moments[kk] = rolling_moment;
       pair_overlap[kk] = overlap;
-      if (store) {
+      if (store || j >= second_below) {  // another run adds the latter
         results[kk] = result;
         pair_fn[kk] = c.fn;
       }
-      if (add_both) {
-        force[i] += result.force;
-        if (Friction) torque[i] -= radius[i] * result.lever;
-        if (Rolling) torque[i] += rolling_moment;
-        force[j] -= result.force;
-        if (Friction) torque[j] -= radius[j] * result.lever;
-        if (Rolling) torque[j] -= rolling_moment;
-      }
+      force[i] += result.force;
+      if (Friction) torque[i] -= radius[i] * result.lever;
+      if (Rolling) torque[i] += rolling_moment;
+      if (j >= second_below) continue;
+      force[j] -= result.force;
+      if (Friction) torque[j] -= radius[j] * result.lever;
+      if (Rolling) torque[j] -= rolling_moment;
     }
   };
-  // The results of the pairs [first, last), computed already, added as the pair loop
-  // would have: to the first particle, and to the second if it is in the run.
-  const auto addComputed = [&](std::int64_t first, std::int64_t last, std::size_t run_end) {
-    for (std::int64_t k = first; k < last; ++k) {
-      const auto kk = static_cast<std::size_t>(k);
-      if (!(pair_overlap_[kk] > 0.0)) continue;  // apart: the pair loop adds nothing
-      const auto i = static_cast<std::size_t>(pairs_[kk].i),
-                 j = static_cast<std::size_t>(pairs_[kk].j);
-      const PairResult& r = pair_result_[kk];
-      force_[i] += r.force;
-      if (Friction) torque_[i] -= p_.radius[i] * r.lever;
-      if (Rolling) torque_[i] += pair_rolling_moment_[kk];
-      if (j >= run_end) continue;
-      force_[j] -= r.force;
-      if (Friction) torque_[j] -= p_.radius[j] * r.lever;
-      if (Rolling) torque_[j] -= pair_rolling_moment_[kk];
-    }
-  };
-  // The particles [first, last): their sums started, with the pairs of earlier runs
-  // (before pair `begin`) in which they are the second particle.
-  const auto startSums = [&](std::size_t first, std::size_t last, std::int64_t begin) {
+  // The particles [first, last): the pairs of earlier runs (before pair `begin`) in which
+  // they are the second particle added to their sums, last as in reverse list order.
+  const auto addEarlierRuns = [&](std::size_t first, std::size_t last, std::int64_t begin) {
     for (std::size_t i = first; i < last; ++i) {
-      Vec3 f = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero());
-      Vec3 t = Vec3::Zero();
-      for (std::int32_t e = second_offset_[i]; begin > 0 && e < second_offset_[i + 1]; ++e) {
+      const std::int32_t from = second_offset_[i];
+      // Listed in increasing order: the earlier runs' pairs come first.
+      std::int32_t to = from;
+      while (to < second_offset_[i + 1] && second_pair_[static_cast<std::size_t>(to)] < begin) ++to;
+      for (std::int32_t e = to - 1; e >= from; --e) {
         const auto k = static_cast<std::size_t>(second_pair_[static_cast<std::size_t>(e)]);
-        if (static_cast<std::int64_t>(k) >= begin) break;  // listed in increasing order
-        if (!(pair_overlap_[k] > 0.0)) continue;
+        if (!(pair_overlap_[k] > 0.0)) continue;  // apart: the pair loop adds nothing
         const PairResult& r = pair_result_[k];
-        f -= r.force;
-        if (Friction) t -= p_.radius[i] * r.lever;
-        if (Rolling) t -= pair_rolling_moment_[k];
+        force_[i] -= r.force;
+        if (Friction) torque_[i] -= p_.radius[i] * r.lever;
+        if (Rolling) torque_[i] -= pair_rolling_moment_[k];
       }
-      force_[i] = f;
-      torque_[i] = t;
     }
   };
   const ContactParameters& wp = settings_.wall;
@@ -341,10 +329,7 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
       }
     }
   };
-  // A run's pairs: its tail (from the first particle with a partner beyond the run) and
-  // its head are computed before the barrier and their results added after it (the
-  // tail's to the second particle only if it is in the run); the pairs between add their
-  // forces as they go.
+  // A run's tail: from its first particle with a partner at or beyond its end.
   const auto tailOf = [&](std::size_t first, std::size_t last) {
     return static_cast<std::size_t>(
         std::partition_point(reach_up_to_.begin() + static_cast<std::ptrdiff_t>(first),
@@ -354,44 +339,33 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
                              }) -
         reach_up_to_.begin());
   };
-  // The heads fill the time until every run has its tail: each run, its tail done,
-  // computes its first pairs a chunk at a time until all tails are. A tail, with another
-  // run's particles in it, is slower than as many pairs of one's own, so heads sized in
-  // pairs left threads waiting; where the heads end changes no result.
-  constexpr std::int64_t kHeadChunk = 64;
-  std::atomic<int> tails_done{0};
-  std::vector<std::int64_t> head_end(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)));
-  const auto beforeBarrier = [&](const ThreadRun& run) {
-    const int runs = static_cast<int>(run.bounds.size()) - 1;
-    const std::int64_t begin = firstPairOf(run.first),
-                       tail = firstPairOf(tailOf(run.first, run.last)), end = firstPairOf(run.last);
-    pairRun(tail, end, false, true);
-    tails_done.fetch_add(1, std::memory_order_acq_rel);
-    std::int64_t head = begin;
-    while (head < tail && tails_done.load(std::memory_order_acquire) < runs) {
-      const std::int64_t next = std::min(head + kHeadChunk, tail);
-      pairRun(head, next, false, true);
-      head = next;
+  const int max_runs = std::max(omp_get_max_threads(), 1);
+  std::vector<std::atomic<bool>> tail_done(static_cast<std::size_t>(max_runs));
+  for (std::atomic<bool>& done : tail_done) done.store(false, std::memory_order_relaxed);
+  const auto ownRun = [&](const ThreadRun& run) {
+    for (std::size_t i = run.first; i < run.last; ++i) {
+      force_[i] = Gravity ? Vec3(mass_[i] * settings_.gravity) : Vec3(Vec3::Zero());
+      torque_[i].setZero();
     }
-    head_end[static_cast<std::size_t>(run.index)] = head;
-  };
-  const auto afterBarrier = [&](const ThreadRun& run) {
     const std::int64_t begin = firstPairOf(run.first),
-                       head = head_end[static_cast<std::size_t>(run.index)],
                        tail = firstPairOf(tailOf(run.first, run.last)), end = firstPairOf(run.last);
-    startSums(run.first, run.last, begin);
-    addComputed(begin, head, run.last);
-    pairRun(head, tail, true, keep_pair_results);
-    addComputed(tail, end, run.last);
+    pairRun(tail, end, run.last, keep_pair_results);
+    tail_done[static_cast<std::size_t>(run.index)].store(true, std::memory_order_release);
+    pairRun(begin, tail, run.last, keep_pair_results);
+    if (run.index > 0) {
+      for (int r = 0; r < run.index; ++r) {
+        while (!tail_done[static_cast<std::size_t>(r)].load(std::memory_order_acquire))
+          std::this_thread::yield();
+      }
+      addEarlierRuns(run.first, run.last, begin);
+    }
     particleRun(run.first, run.last);
   };
   if (n > kParallelFrom && omp_get_max_threads() > 1) {
-    forEachThreadRun(beforeBarrier, afterBarrier);
+    forEachThreadRun(ownRun);
   } else {
     const std::size_t whole[] = {0, n};
-    const ThreadRun run{0, n, 0, whole};  // one run: no head, no tail
-    beforeBarrier(run);
-    afterBarrier(run);
+    ownRun(ThreadRun{0, n, 0, whole});  // one run: no tail
   }
   // Wall totals: per chunk of particles (in internal order) then over the chunks in
   // order, so the sums are the same for any thread count; only touching slots add. A
