@@ -254,7 +254,7 @@ class Simulation {
   std::vector<Pair> pairs_;
   std::vector<Vec3> shear_;     // tangential spring per pair (m)
   std::vector<Vec3> rolling_;   // rolling spring per pair (m)
-  struct PairResult {           // what the particle loop gathers, side by side (one memory read)
+  struct PairResult {  // what a later run adds to its particles, side by side (one memory read)
     Vec3 force = Vec3::Zero();  // on i (N)
     Vec3 lever = Vec3::Zero();  // n x tangential force (N); torques -r (n x t)
   };
