@@ -262,7 +262,9 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
       while (to < second_offset_[i + 1] && second_pair_[static_cast<std::size_t>(to)] < begin) ++to;
       for (std::int32_t e = to - 1; e >= from; --e) {
         const auto k = static_cast<std::size_t>(second_pair_[static_cast<std::size_t>(e)]);
-        if (!(pair_overlap_[k] > 0.0)) continue;  // apart: the pair loop adds nothing
+        // An apart pair's result is zero (cleared when it parted), and subtracting +0
+        // changes no bit: the overlap, which would tell, is not read, so its lines stay
+        // with the core that writes them every step.
         const PairResult& r = pair_result_[k];
         force_[i] -= r.force;
         if (Friction) torque_[i] -= p_.radius[i] * r.lever;
