@@ -252,8 +252,9 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
       if (Rolling) torque[j] -= rolling_moment;
     }
   };
-  // The particles [first, last): the pairs of earlier runs (before pair `begin`) in which
-  // they are the second particle added to their sums, last as in reverse list order.
+  // The particles [first, last): the earlier runs' pairs (before pair `begin`) of which
+  // they are the second particle, added to their sums last, where reverse list order has
+  // them.
   const auto addEarlierRuns = [&](std::size_t first, std::size_t last, std::int64_t begin) {
     for (std::size_t i = first; i < last; ++i) {
       const std::int32_t from = second_offset_[i];
@@ -274,7 +275,6 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
   };
   const ContactParameters& wp = settings_.wall;
   const std::size_t walls = walls_.size();
-  // The particles [first, last): their walls' forces added, and the kick.
   // Particle i's wall slots [first, last): their forces added to its sums.
   const auto addWalls = [&](std::size_t i, std::int32_t first, std::int32_t last) {
     Vec3 f = force_[i], t = torque_[i];
