@@ -79,19 +79,78 @@ inline V3 load3(const double* p, const Span3& span) {
           pick(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0),
                _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15))};
 }
-inline void store3(double* p, const Span3& span, const V3& v) {
+// v as eight consecutive vectors of three doubles, in three registers (store3's layout).
+inline void interleave3(const V3& v, __m512d out[3]) {
   const auto put = [&](__m512i xy, __m512i with_z) {
     return _mm512_permutex2var_pd(_mm512_permutex2var_pd(v.x, xy, v.y), with_z, v.z);
   };
-  _mm512_mask_storeu_pd(
-      p, span.m0,
-      put(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7)));
-  _mm512_mask_storeu_pd(p + 8, span.m1,
-                        put(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5),
-                            _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7)));
-  _mm512_mask_storeu_pd(p + 16, span.m2,
-                        put(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0),
-                            _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15)));
+  out[0] =
+      put(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7));
+  out[1] = put(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5),
+               _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7));
+  out[2] = put(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0),
+               _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15));
+}
+inline void store3(double* p, const Span3& span, const V3& v) {
+  __m512d r[3];
+  interleave3(v, r);
+  _mm512_mask_storeu_pd(p, span.m0, r[0]);
+  _mm512_mask_storeu_pd(p + 8, span.m1, r[1]);
+  _mm512_mask_storeu_pd(p + 16, span.m2, r[2]);
+}
+
+// Where each double of eight consecutive pairs of vectors (a, b), six doubles a pair,
+// comes from in a and b interleaved (interleave3): output register r takes from a's
+// registers a_reg[r] and a_reg[r] + 1 at a_index, from b's likewise where b_lanes is set.
+struct Store6Plan {
+  int a_reg[6] = {}, b_reg[6] = {};
+  long long a_index[6][8] = {}, b_index[6][8] = {};
+  unsigned b_lanes[6] = {};
+};
+constexpr Store6Plan makeStore6Plan() {
+  Store6Plan plan;
+  for (int r = 0; r < 6; ++r) {
+    int a_first = 1, b_first = 1;  // at most the second register: the pair read is r, r + 1
+    for (int e = 0; e < 8; ++e) {
+      const int g = 8 * r + e, pair = g / 6, c = g % 6, flat = 3 * pair + c % 3;
+      int& first = c < 3 ? a_first : b_first;
+      first = flat / 8 < first ? flat / 8 : first;
+    }
+    plan.a_reg[r] = a_first;
+    plan.b_reg[r] = b_first;
+    for (int e = 0; e < 8; ++e) {
+      const int g = 8 * r + e, pair = g / 6, c = g % 6, flat = 3 * pair + c % 3;
+      if (c < 3) {
+        plan.a_index[r][e] = flat - 8 * a_first;
+      } else {
+        plan.b_index[r][e] = flat - 8 * b_first;
+        plan.b_lanes[r] |= 1u << e;
+      }
+    }
+  }
+  return plan;
+}
+constexpr Store6Plan kStore6 = makeStore6Plan();
+
+// `count` (1-8) pairs of vectors (a, b) stored as six consecutive doubles each (a pair
+// result's layout): contiguous stores instead of six scatters (16 ns for eight pairs on
+// this processor against 5.5 for the stores).
+inline void store6(double* p, std::int64_t count, const V3& a, const V3& b) {
+  __m512d a3[3], b3[3];
+  interleave3(a, a3);
+  interleave3(b, b3);
+  const int total = 6 * static_cast<int>(count < 8 ? count : 8);
+  for (int r = 0; r < 6; ++r) {
+    const int n = total - 8 * r;
+    if (n <= 0) break;
+    const __mmask8 part = n >= 8 ? __mmask8(0xFF) : __mmask8((1u << n) - 1u);
+    const __m512d from_a = _mm512_permutex2var_pd(
+        a3[kStore6.a_reg[r]], _mm512_loadu_si512(kStore6.a_index[r]), a3[kStore6.a_reg[r] + 1]);
+    const __m512d from_b = _mm512_permutex2var_pd(
+        b3[kStore6.b_reg[r]], _mm512_loadu_si512(kStore6.b_index[r]), b3[kStore6.b_reg[r] + 1]);
+    _mm512_mask_storeu_pd(p + 8 * r, part,
+                          _mm512_mask_blend_pd(__mmask8(kStore6.b_lanes[r]), from_a, from_b));
+  }
 }
 
 // Spring kept in the tangent plane at its length, as linearContact (simulation.cpp) and
@@ -269,7 +328,12 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
                                     _MM_CMPINT_NLT)
             : __mmask8(0);
     const __mmask8 result_write = a.keep ? write : clear | (write & beyond);
-    if (result_write != 0) {
+    if (a.keep || (write & beyond) != 0) {
+      // Every pair of the block at once: a pair not written holds zeros already (apart
+      // at its last computation too), or a result nobody reads (not kept, not beyond).
+      store6(result, left, force_out, lever_out);
+      _mm512_mask_storeu_pd(a.fn + k, result_write, _mm512_maskz_mov_pd(touch, fn));
+    } else if (result_write != 0) {
       scatter(result, result_write, lane6, force_out.x);
       scatter(result + 1, result_write, lane6, force_out.y);
       scatter(result + 2, result_write, lane6, force_out.z);
