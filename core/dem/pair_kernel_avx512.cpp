@@ -307,11 +307,8 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
         const V3 q_out = zeroUnless(touch, q);
         store3(rolling, span, blend(write, q_old, q_out));
       }
-      const V3 moment_out = zeroUnless(touch, moment);
-      double* rolling_moment = a.rolling_moment + 3 * k;
-      scatter(rolling_moment, write, lane3, moment_out.x);
-      scatter(rolling_moment + 1, write, lane3, moment_out.y);
-      scatter(rolling_moment + 2, write, lane3, moment_out.z);
+      // All lanes: one not written holds a zero moment already (apart last time too).
+      store3(a.rolling_moment + 3 * k, span, zeroUnless(touch, moment));
     }
     if (a.force != nullptr) addToParticles<Rolling>(a, touch, first, second, force, lever, moment);
     const V3 s_out = zeroUnless(touch, s), force_out = zeroUnless(touch, force),
