@@ -201,8 +201,8 @@ class Simulation {
   void deriveListArrays();  // per-pair masses and damping, and the lists by particle, from pairs_
   // keep_pair_results: whether pair_result_ and pair_fn_ must hold this computation's
   // contacts afterwards. The pair loop adds the forces itself, so only the steps after
-  // which they may be read need them (and the heads and tails of the threads' runs), which spares
-  // most of its stores.
+  // which they may be read need them (and the pairs whose second particle is another
+  // thread's), which spares most of its stores.
   // kick_dt: when > 0, each particle's velocities are then kicked by its new force and
   // torque over that time (s), in the same pass (the step's second half-kick).
   void computeForces(bool keep_pair_results = true, double kick_dt = 0.0);
@@ -212,8 +212,8 @@ class Simulation {
   // list; `moved2` is the largest squared particle displacement since then (m^2).
   bool needsRebuild(double moved2) const;
   // On several threads: each thread runs every phase (a callable taking a ThreadRun) on
-  // its own run of particles, the phases separated by barriers; the runs
-  // follow the threads' measured speeds (shares_, on the phases' summed time).
+  // its own run of particles, the phases separated by barriers; the runs follow the
+  // threads' measured speeds (shares_, on the phases' summed time).
   template <typename... Phases>
   void forEachThreadRun(Phases&&... phases);
   // One thread's run of particles, [first, last), and where all the runs are: run r is
@@ -252,8 +252,8 @@ class Simulation {
 
   // Verlet list, its tangential histories and per-pair results.
   std::vector<Pair> pairs_;
-  std::vector<Vec3> shear_;     // tangential spring per pair (m)
-  std::vector<Vec3> rolling_;   // rolling spring per pair (m)
+  std::vector<Vec3> shear_;    // tangential spring per pair (m)
+  std::vector<Vec3> rolling_;  // rolling spring per pair (m)
   struct PairResult {  // what a later run adds to its particles, side by side (one memory read)
     Vec3 force = Vec3::Zero();  // on i (N)
     Vec3 lever = Vec3::Zero();  // n x tangential force (N); torques -r (n x t)
@@ -263,8 +263,8 @@ class Simulation {
   std::vector<double> pair_fn_, pair_overlap_;
   std::vector<double> pair_m_eff_, pair_gn_;  // effective mass (kg) and normal damping (1/s)
   std::vector<double> wall_gn_;               // normal damping of each particle on a wall (1/s)
-  // Per particle, the pairs it is in (CSR), for a fixed-order sum.
-  // second_pair_[second_offset_[i] ..]: the pairs whose second particle is i, in list order.
+  // second_pair_[second_offset_[i] ..]: the pairs whose second particle is i, in list
+  // order (CSR), for the fixed-order sums of several threads.
   std::vector<std::int32_t> second_offset_, second_pair_;
   std::vector<std::int32_t> reach_up_to_;  // largest second particle of the pairs of 0..i
   // Walls each particle may touch before the next list build (gap below the skin), in
