@@ -29,9 +29,9 @@ struct PairKernelArrays {
   double* fn;                 ///< normal force per pair (N)
   double* result;             ///< per pair: force on i (N), then n x tangential force (N)
   double* rolling_moment;     ///< per pair, on i (N m): written only with `rolling`
-  double* force;              ///< per particle (N): null, or each pair's force added to both
-  double* torque;             ///< per particle (N m): with `force`, the pair torques added likewise
-  std::int64_t second_below;  ///< with `force`: added to the second particle only below this
+  double* force;              ///< per particle (N): each pair's force added to both
+  double* torque;             ///< per particle (N m): the pair torques added likewise
+  std::int64_t second_below;  ///< added to the second particle only below this
   double kn, kt, gt, mu, dt;  ///< the law (N/m, N/m, 1/s, -, s)
   double kr, eta_mu;          ///< rolling stiffness beta kt (N/m) and cap factor eta mu (-)
   bool tension;               ///< whether the normal force may pull
@@ -45,8 +45,8 @@ struct PairKernelArrays {
 bool pairKernelAvailable();
 
 /// The law for pairs [begin, end): for a touching pair its overlap, updated springs, (with
-/// `rolling`) rolling moment, (with `keep`) result and normal force, and (with `force`)
-/// its force and torques added to both particles in reverse list order (the order in which
+/// `rolling`) rolling moment, (with `keep`) result and normal force, and its force and
+/// torques added to both particles in reverse list order (the order in which
 /// every particle sums its pairs, simulation_forces.cpp); a pair that parted since its last
 /// computation gets zeros in all of them.
 void pairKernel(const PairKernelArrays& a, std::int64_t begin, std::int64_t end);

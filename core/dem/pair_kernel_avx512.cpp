@@ -310,7 +310,7 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
       // All lanes: one not written holds a zero moment already (apart last time too).
       store3(a.rolling_moment + 3 * k, span, zeroUnless(touch, moment));
     }
-    if (a.force != nullptr) addToParticles<Rolling>(a, touch, first, second, force, lever, moment);
+    addToParticles<Rolling>(a, touch, first, second, force, lever, moment);
     const V3 s_out = zeroUnless(touch, s), force_out = zeroUnless(touch, force),
              lever_out = zeroUnless(touch, lever);
     if (clear != 0 && !(Rolling && a.rolling_active)) {
@@ -319,11 +319,8 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
     store3(shear, span, blend(write, s_old, s_out));
     // Results (and normal forces) of touching pairs when kept, and always those whose second
     // particle is another run's (which adds them); zeros for parted ones.
-    const __mmask8 beyond =
-        a.force != nullptr
-            ? _mm256_cmp_epi32_mask(j, _mm256_set1_epi32(static_cast<std::int32_t>(a.second_below)),
-                                    _MM_CMPINT_NLT)
-            : __mmask8(0);
+    const __mmask8 beyond = _mm256_cmp_epi32_mask(
+        j, _mm256_set1_epi32(static_cast<std::int32_t>(a.second_below)), _MM_CMPINT_NLT);
     const __mmask8 result_write = a.keep ? write : clear | (write & beyond);
     if (a.keep || (write & beyond) != 0) {
       // Every pair of the block at once: a pair not written holds zeros already (apart
