@@ -311,7 +311,6 @@ void Simulation::setTimeStep(double dt) {
 StepStatus Simulation::step(std::int64_t count) {
   const double dt = settings_.dt;
   const std::size_t n = p_.size();
-  const bool parallel = n > kParallelFrom && omp_get_max_threads() > 1;
   for (std::int64_t s = 0; s < count; ++s) {
     // Each thread moves the particles whose forces it sums (forEachThreadRun's particle
     // split): their data stays in its core's cache. The drift also finds how far the particles
@@ -325,14 +324,9 @@ StepStatus Simulation::step(std::int64_t count) {
         p_.position[i] += dt * p_.velocity[i];
         moved2 = std::max(moved2, (p_.position[i] - built_at_[i]).squaredNorm());
       }
-      moved2_[parallel ? static_cast<std::size_t>(omp_get_thread_num()) : 0] = moved2;
+      moved2_[static_cast<std::size_t>(run.index)] = moved2;
     };
-    if (parallel) {
-      forEachThreadRun(kickAndDrift);
-    } else {
-      const std::size_t whole[] = {0, n};
-      kickAndDrift(ThreadRun{0, n, 0, whole});
-    }
+    forEachThreadRun(kickAndDrift);
     wall_force_before_ = wall_force_;
     for (Wall& w : walls_) w.point += dt * w.velocity;
     if (needsRebuild(*std::max_element(moved2_.begin(), moved2_.end()))) buildNeighbourList();

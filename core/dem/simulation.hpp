@@ -213,7 +213,8 @@ class Simulation {
   bool needsRebuild(double moved2) const;
   // On several threads: each thread runs every phase (a callable taking a ThreadRun) on
   // its own run of particles, the phases separated by barriers; the runs follow the
-  // threads' measured speeds (shares_, on the phases' summed time).
+  // threads' measured speeds (shares_, on the phases' summed time). Below kParallelFrom
+  // particles, or on one thread, the phases run on one run of all particles.
   template <typename... Phases>
   void forEachThreadRun(Phases&&... phases);
   // One thread's run of particles, [first, last), and where all the runs are: run r is

@@ -363,12 +363,7 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
     }
     particleRun(run.first, run.last);
   };
-  if (n > kParallelFrom && omp_get_max_threads() > 1) {
-    forEachThreadRun(ownRun);
-  } else {
-    const std::size_t whole[] = {0, n};
-    ownRun(ThreadRun{0, n, 0, whole});  // one run: no tail
-  }
+  forEachThreadRun(ownRun);
   // Wall totals: per chunk of particles (in internal order) then over the chunks in
   // order, so the sums are the same for any thread count; only touching slots add. A
   // chunk's slots are one run of the wall list (it is in particle order), so only the

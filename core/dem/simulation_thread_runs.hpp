@@ -2,19 +2,26 @@
 /// \file
 /// Simulation::forEachThreadRun, shared by the force loops (simulation_forces.cpp) and the
 /// integration (simulation.cpp): each thread runs every phase on its own run of particles,
-/// the runs sized by the threads' measured speeds (thread_shares.hpp).
+/// the runs sized by the threads' measured speeds (thread_shares.hpp); a set too small for
+/// threads, or one thread, is one run on the calling thread.
 
 #include <omp.h>
 
 #include "dem/simulation.hpp"
+#include "dem/simulation_detail.hpp"
 
 namespace soilfabric::dem {
 
 template <typename... Phases>
 void Simulation::forEachThreadRun(Phases&&... phases) {
   const int team = omp_get_max_threads();
-  shares_.use(team);
   const std::size_t n = p_.size();
+  if (n <= detail::kParallelFrom || team <= 1) {
+    const std::size_t whole[] = {0, n};
+    (phases(ThreadRun{0, n, 0, whole}), ...);  // one run of every particle, on this thread
+    return;
+  }
+  shares_.use(team);
   std::vector<std::size_t> planned_bounds(static_cast<std::size_t>(team) + 1);
   for (int t = 0; t <= team; ++t) planned_bounds[static_cast<std::size_t>(t)] = shares_.bound(t, n);
 #pragma omp parallel num_threads(team)
