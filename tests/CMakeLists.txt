@@ -48,6 +48,8 @@ soilfabric_add_qtest(test_fabric_analysis SOURCES core/test_fabric_analysis.cpp
   LIBS soilfabric_core LABELS unit validation)
 soilfabric_add_qtest(test_thread_shares SOURCES core/test_thread_shares.cpp
   LIBS soilfabric_core LABELS unit threads)
+soilfabric_add_qtest(test_ordered_parts SOURCES core/test_ordered_parts.cpp
+  LIBS soilfabric_core LABELS unit threads)
 soilfabric_add_qtest(test_study SOURCES core/test_study.cpp
   LIBS soilfabric_core LABELS unit)
 soilfabric_add_qtest(test_eta_estimate SOURCES core/test_eta_estimate.cpp

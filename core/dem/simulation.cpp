@@ -474,6 +474,7 @@ std::size_t Simulation::memoryBytes() const {
        bytesOf(candidates_built_at_);
   b += bytesOf(walls_) + bytesOf(wall_force_) + bytesOf(wall_contacts_) + bytesOf(wall_damping_) +
        bytesOf(wall_force_before_);
+  b += kept_pairs_.capacityBytes() + wall_entries_.capacityBytes() + bytesOf(spare_springs_);
   return b;
 }
 

@@ -15,6 +15,7 @@
 
 #include "common/vec3.hpp"
 #include "dem/contact_parameters.hpp"
+#include "dem/ordered_parts.hpp"
 #include "dem/thread_shares.hpp"
 #include "model/contact_set.hpp"
 #include "model/particle_set.hpp"
@@ -199,6 +200,10 @@ class Simulation {
   void buildWallList(double reach, const std::vector<Vec3>* slot_shear = nullptr,
                      const std::vector<Vec3>* slot_rolling = nullptr);
   void deriveListArrays();  // per-pair masses and damping, and the lists by particle, from pairs_
+  // springs[k] for the new list kept_pairs_ from the old one pairs_ (zero for a pair not
+  // in it), through spare_springs_.
+  void carrySprings(std::vector<Vec3>& springs);
+  void listPairsBySecond();  // second_offset_, second_pair_ and reach_up_to_ from pairs_
   // keep_pair_results: whether pair_result_ and pair_fn_ must hold this computation's
   // contacts afterwards. The pair loop adds the forces itself, so only the steps after
   // which they may be read need them (and the pairs whose second particle is another
@@ -268,6 +273,10 @@ class Simulation {
   // order (CSR), for the fixed-order sums of several threads.
   std::vector<std::int32_t> second_offset_, second_pair_;
   std::vector<std::int32_t> reach_up_to_;  // largest second particle of the pairs of 0..i
+  // A list build's scratch, kept between builds (see OrderedParts): the pairs within the
+  // skin, and the springs of the new list while the old one is still read.
+  OrderedParts<Pair> kept_pairs_;
+  std::vector<Vec3> spare_springs_;
   // Walls each particle may touch before the next list build (gap below the skin), in
   // wall order (CSR): most particles are far from every wall and skip the wall loop.
   std::vector<std::int32_t> wall_near_offset_;
@@ -278,7 +287,14 @@ class Simulation {
   std::vector<Vec3> wall_shear_, wall_rolling_;
   std::vector<double> wall_fn_, wall_overlap_;
   std::vector<Vec3> wall_particle_force_;
-  std::vector<Vec3> built_at_;  // positions at the last list build
+  struct WallEntry {  // one entry of the wall list while it is built
+    Vec3 shear, rolling, force;
+    double fn, overlap;
+    std::int32_t owner;
+    std::uint8_t wall;
+  };
+  OrderedParts<WallEntry> wall_entries_;  // kept between builds, as kept_pairs_
+  std::vector<Vec3> built_at_;            // positions at the last list build
   // Per thread, the largest squared displacement since then of its particles (m^2).
   std::vector<double> moved2_;
   double skin_ = 0.0;
