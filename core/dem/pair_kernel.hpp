@@ -24,7 +24,8 @@ struct PairKernelArrays {
   const double* m_eff;        ///< per pair (kg)
   const double* gn;           ///< normal damping per pair (1/s)
   double* shear;              ///< tangential spring per pair (m), updated
-  double* rolling_spring;     ///< per pair (m), updated with `rolling_active`, cleared when apart
+  double* rolling_spring;     ///< per pair (m), updated with `rolling_active`, cleared when apart;
+                              ///< read only with `rolling`
   double* overlap;            ///< per pair (m), 0 when apart
   double* fn;                 ///< normal force per pair (N)
   double* result;             ///< per pair: force on i (N), then n x tangential force (N)

@@ -248,9 +248,9 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
     double* result = a.result + 6 * k;
     if (touch == 0) {
       for (int c = 0; c < 3; ++c) scatter(shear + c, clear, lane3, zero);
-      for (int c = 0; c < 3; ++c) scatter(a.rolling_spring + 3 * k + c, clear, lane3, zero);
       for (int c = 0; c < 6; ++c) scatter(result + c, clear, lane6, zero);
       if (Rolling) {
+        for (int c = 0; c < 3; ++c) scatter(a.rolling_spring + 3 * k + c, clear, lane3, zero);
         for (int c = 0; c < 3; ++c) scatter(a.rolling_moment + 3 * k + c, clear, lane3, zero);
       }
       _mm512_mask_storeu_pd(a.overlap + k, clear, zero);
@@ -287,9 +287,9 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
     }
     const V3 force = fn * n + ft;
     const V3 lever = cross(n, force - fn * n);
-    double* rolling = a.rolling_spring + 3 * k;
     V3 moment = {zero, zero, zero};
     if (Rolling) {
+      double* rolling = a.rolling_spring + 3 * k;
       // rollingMoment (rolling_resistance.hpp), lane by lane.
       if (a.rolling_active) {
         const __m512d r_eff = ri * rj / reach;
@@ -309,13 +309,13 @@ void run(const PairKernelArrays& a, std::int64_t begin, std::int64_t end) {
       }
       // All lanes: one not written holds a zero moment already (apart last time too).
       store3(a.rolling_moment + 3 * k, span, zeroUnless(touch, moment));
+      if (clear != 0 && !a.rolling_active) {
+        for (int c = 0; c < 3; ++c) scatter(rolling + c, clear, lane3, zero);
+      }
     }
     addToParticles<Rolling>(a, touch, first, second, force, lever, moment);
     const V3 s_out = zeroUnless(touch, s), force_out = zeroUnless(touch, force),
              lever_out = zeroUnless(touch, lever);
-    if (clear != 0 && !(Rolling && a.rolling_active)) {
-      for (int c = 0; c < 3; ++c) scatter(rolling + c, clear, lane3, zero);
-    }
     store3(shear, span, blend(write, s_old, s_out));
     // Results (and normal forces) of touching pairs when kept, and always those whose second
     // particle is another run's (which adds them); zeros for parted ones.

@@ -145,7 +145,7 @@ Simulation::Simulation(const SimulationCheckpoint& c, const SimulationSettings& 
   pairs_.resize(m);
   for (std::size_t k = 0; k < m; ++k) pairs_[k] = {c.pair_i[k], c.pair_j[k]};
   shear_ = c.shear;
-  rolling_ = c.rolling;
+  if (features_.rolling) rolling_ = c.rolling;  // without the law, no rolling springs
   built_at_ = c.built_at;
   deriveListArrays();
   // The particles may already have moved up to half the skin since the list was built
@@ -172,7 +172,7 @@ SimulationCheckpoint Simulation::checkpoint() const {
     c.pair_j.push_back(pr.j);
   }
   c.shear = shear_;
-  c.rolling = rolling_;
+  c.rolling = features_.rolling ? rolling_ : std::vector<Vec3>(pairs_.size(), Vec3::Zero());
   // Every particle-wall slot, as the file has them (entries only for the listed walls).
   const std::size_t walls = walls_.size();
   c.wall_shear.assign(p_.size() * walls, Vec3::Zero());

@@ -259,7 +259,7 @@ class Simulation {
   // Verlet list, its tangential histories and per-pair results.
   std::vector<Pair> pairs_;
   std::vector<Vec3> shear_;    // tangential spring per pair (m)
-  std::vector<Vec3> rolling_;  // rolling spring per pair (m)
+  std::vector<Vec3> rolling_;  // rolling spring per pair (m), only when rolling is on
   struct PairResult {  // what a later run adds to its particles, side by side (one memory read)
     Vec3 force = Vec3::Zero();  // on i (N)
     Vec3 lever = Vec3::Zero();  // n x tangential force (N); torques -r (n x t)

@@ -212,7 +212,7 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
         // pairs stay apart, and rewriting them every step is memory traffic for nothing.
         if (pair_overlap[kk] != 0.0) {
           shear[kk].setZero();
-          rolling[kk].setZero();
+          if (Rolling) rolling[kk].setZero();
           results[kk] = PairResult{};
           if (Rolling) moments[kk].setZero();
           pair_fn[kk] = pair_overlap[kk] = 0.0;

@@ -144,7 +144,7 @@ void Simulation::buildNeighbourList() {
                      }
                    });
   carrySprings(shear_);
-  carrySprings(rolling_);
+  if (features_.rolling) carrySprings(rolling_);
   kept_pairs_.joinInto(pairs_);
   built_at_ = p_.position;
   deriveListArrays();
@@ -258,7 +258,7 @@ void Simulation::deriveListArrays() {
     // A pair whose springs came over from the old list (or a checkpoint) is marked with a
     // negative overlap, so the force loop clears them if it finds the pair apart; every
     // other pair at 0 has zero springs, and an apart pair costs no spring reads.
-    const bool springs = shear_[k] != Vec3::Zero() || rolling_[k] != Vec3::Zero();
+    const bool springs = shear_[k] != Vec3::Zero() || (rolling && rolling_[k] != Vec3::Zero());
     pair_overlap_[k] = springs ? kSpringsCarried : 0.0;
     const auto i = static_cast<std::size_t>(pairs_[k].i), j = static_cast<std::size_t>(pairs_[k].j);
     pair_m_eff_[k] = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);

@@ -92,6 +92,23 @@ class TestRestart : public QObject {
     QVERIFY(sameResult(whole, resumeCompaction(specimen(), scene, *late)));
   }
 
+  void resumedRunWithoutRollingResistanceEndsWithTheSameBytes() {
+    // Without the rolling law the simulation keeps no rolling springs; its checkpoint
+    // still has them, as zeros, in the file's shape.
+    Scene scene = restartScene();
+    scene.contact.beta = 0.0;
+    std::optional<CompactionCheckpoint> taken;
+    const CompactionResult whole = compact(specimen(), scene, checkpointAt(25, taken));
+    QVERIFY(taken.has_value());
+    const auto& c = taken->simulation;
+    QCOMPARE(c.rolling.size(), c.pair_i.size());
+    QVERIFY(std::all_of(c.rolling.begin(), c.rolling.end(),
+                        [](const Vec3& r) { return r == Vec3::Zero(); }));
+    QVERIFY(std::any_of(c.shear.begin(), c.shear.end(),
+                        [](const Vec3& s) { return s != Vec3::Zero(); }));
+    QVERIFY(sameResult(whole, resumeCompaction(specimen(), scene, *taken)));
+  }
+
   void resumedQuasiStaticRunEndsWithTheSameBytes() {
     // Checkpoints come after a stage's minimisation: the second stage's happens after
     // the resume, and the count of its steps carries over.
