@@ -85,28 +85,40 @@ std::vector<Simulation::Pair> Simulation::searchPairs(double extra) const {
   SphereGrid grid(lo, hi, *r_min, *r_max, 4.0 * static_cast<double>(n) + 1024.0);
   for (std::size_t i = 0; i < n; ++i)
     grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
-  // Chunks of particles searched in parallel, each particle's partners sorted: the
-  // chunks hold increasing i, so their concatenation is the sorted list whatever their
-  // size. Small ones share the search evenly between threads (4,096 particles a chunk
-  // gave 10,000 grains three chunks, split 2:1 between two threads).
+  // Chunks of particles searched in parallel, each pair once (from the finer particle
+  // of two sizes, see forEachPartner), then ordered by first particle and partner: the
+  // same list whatever the chunks. Small chunks share the search evenly between threads
+  // (4,096 particles a chunk gave 10,000 grains three chunks, split 2:1 between two).
   constexpr std::size_t kSearchChunk = 512;
-  return joinedChunks<Pair>(
+  const std::vector<Pair> found = joinedChunks<Pair>(
       n, kSearchChunk, n > kParallelFrom,
       [&](std::size_t first, std::size_t end, std::vector<Pair>& out) {
         for (std::size_t i = first; i < end; ++i) {
           const Vec3& pi = p_.position[i];
           const auto id = static_cast<std::int32_t>(i);
-          const std::size_t listed = out.size();
-          const auto partner = [&](std::int32_t j, const Vec3& pj, double rj) {
+          grid.forEachPartner(id, extra, [&](std::int32_t j, const Vec3& pj, double rj) {
             const double reach = p_.radius[i] + rj + extra;
-            if ((pj - pi).squaredNorm() < reach * reach) out.push_back({id, j});
-            return true;
-          };
-          grid.forEachNearAbove(pi, p_.radius[i] + extra, id, partner);
-          std::sort(out.begin() + static_cast<std::ptrdiff_t>(listed), out.end(),
-                    [](const Pair& x, const Pair& y) { return x.j < y.j; });
+            if ((pj - pi).squaredNorm() < reach * reach)
+              out.push_back({std::min(id, j), std::max(id, j)});
+          });
         }
       });
+  // By first particle (a counting sort), then each particle's partners in order.
+  std::vector<std::int32_t> start(n + 1, 0);
+  for (const Pair& pair : found) ++start[static_cast<std::size_t>(pair.i) + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<Pair> pairs(found.size());
+  {
+    std::vector<std::int32_t> next(start.begin(), start.end() - 1);
+    for (const Pair& pair : found)
+      pairs[static_cast<std::size_t>(next[static_cast<std::size_t>(pair.i)]++)] = pair;
+  }
+#pragma omp parallel for schedule(static) if (n > kParallelFrom)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(pairs.begin() + start[i], pairs.begin() + start[i + 1],
+              [](const Pair& x, const Pair& y) { return x.j < y.j; });
+  }
+  return pairs;
 }
 
 bool Simulation::candidatesCover() const {

@@ -45,6 +45,16 @@ class SphereGrid {
   template <typename Visit>
   bool forEachNearAbove(const Vec3& centre, double radius, std::int32_t above, Visit&& visit) const;
 
+  /// For a search of every pair of stored spheres, each pair once: calls
+  /// visit(id, its centre, its radius) for the stored spheres whose centre may lie within
+  /// `extra` (m) plus both radii of stored sphere `self`'s centre, from `self`'s own
+  /// level those with an id above `self`, and from the coarser levels all. A pair from two
+  /// levels is met by the finer sphere, whose query spans a few of the coarser level's
+  /// cells, where the coarser sphere's query would span many of the finer level's small
+  /// ones. No early stop.
+  template <typename Visit>
+  void forEachPartner(std::int32_t self, double extra, Visit&& visit) const;
+
   /// Centre (m) and radius (m) of stored sphere `id`.
   const Vec3& centre(std::int32_t id) const { return stored_[static_cast<std::size_t>(id)].centre; }
   double radius(std::int32_t id) const { return stored_[static_cast<std::size_t>(id)].radius; }
@@ -165,6 +175,30 @@ bool SphereGrid::forEachNearAbove(const Vec3& centre, double radius, std::int32_
     if (learning_) work_[query_level * levels_.size() + index] += static_cast<double>(work);
   }
   return true;
+}
+
+template <typename Visit>
+void SphereGrid::forEachPartner(std::int32_t self, double extra, Visit&& visit) const {
+  const Stored& own = stored_[static_cast<std::size_t>(self)];
+  const auto own_level = static_cast<std::size_t>(levelOf(own.radius));
+  const auto go_on = [&](std::int32_t id, const Vec3& centre, double radius) {
+    visit(id, centre, radius);
+    return true;
+  };
+  for (std::size_t index = 0; index <= own_level; ++index) {
+    const Level& level = levels_[index];
+    if (level.count == 0) continue;
+    const double reach = own.radius + extra + level.max_radius;
+    const Vec3 a = own.centre.array() - reach - lo_.array();
+    const Vec3 b = own.centre.array() + reach - lo_.array();
+    const Box box{
+        clampIndex(a.x(), level.per_cell, level.nx), clampIndex(b.x(), level.per_cell, level.nx),
+        clampIndex(a.y(), level.per_cell, level.ny), clampIndex(b.y(), level.per_cell, level.ny),
+        clampIndex(a.z(), level.per_cell, level.nz), clampIndex(b.z(), level.per_cell, level.nz)};
+    std::int64_t work = 0;
+    visitRows<false>(level, box, box.y0, box.z0, index == own_level ? self : -1, 0,
+                     static_cast<std::uint8_t>(index), work, go_on);
+  }
 }
 
 template <bool kOutwards, typename Visit>

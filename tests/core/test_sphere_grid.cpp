@@ -81,6 +81,44 @@ class TestSphereGrid : public QObject {
     checkQueries(grid, balls, 2);
   }
 
+  void aPairSearchMeetsEveryPairWithinReachOnce() {
+    // Each stored sphere's partners, 1:20 in size: every pair closer than `extra` between
+    // surfaces is met exactly once, from one of its two spheres; ids in any order too.
+    for (const bool ascending : {true, false}) {
+      const std::vector<Ball> balls = scattered(1500, ascending ? 11 : 12);
+      SphereGrid grid(Vec3::Constant(-1.0), Vec3::Constant(1.0), 0.01, 0.2, 2000.0);
+      for (std::size_t k = 0; k < balls.size(); ++k) {
+        const std::size_t i = ascending ? k : balls.size() - 1 - k;
+        grid.insert(static_cast<std::int32_t>(i), balls[i].centre, balls[i].radius);
+      }
+      const double extra = 0.03;
+      std::multiset<std::pair<std::int32_t, std::int32_t>> met;
+      for (std::size_t i = 0; i < balls.size(); ++i) {
+        const auto id = static_cast<std::int32_t>(i);
+        grid.forEachPartner(id, extra, [&](std::int32_t j, const Vec3& c, double) {
+          QVERIFY(c == balls[static_cast<std::size_t>(j)].centre);
+          QVERIFY(j != id);
+          met.insert({std::min(id, j), std::max(id, j)});
+        });
+      }
+      int within = 0;
+      for (std::size_t i = 0; i < balls.size(); ++i) {
+        for (std::size_t j = i + 1; j < balls.size(); ++j) {
+          const double gap =
+              (balls[i].centre - balls[j].centre).norm() - balls[i].radius - balls[j].radius;
+          const auto count =
+              met.count({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j)});
+          if (gap < extra) ++within;
+          if (count > 1 || (gap < extra && count != 1)) {
+            QFAIL(qPrintable(
+                QString("pair %1-%2 (gap %3) met %4 times").arg(i).arg(j).arg(gap).arg(count)));
+          }
+        }
+      }
+      QVERIFY(within > 500);  // the case has pairs to find
+    }
+  }
+
   void aCappedGridStillSeesEverySphere() {
     // Few cells per level: the cells grow, the queries get slower, never wrong.
     const std::vector<Ball> balls = scattered(2000, 3);
