@@ -4,7 +4,8 @@
 # pairs touch; six walls, the top one moving down at 1 cm/s), the same contact law without
 # rolling resistance (gran/hooke/history has none), time step, skin and particles.
 # Particle-steps per second for 1 and 2 threads (SoilFabric, OpenMP) and 1 and 2 MPI ranks
-# (LAMMPS; Debian's lmp has no OpenMP package). Best of ROUNDS runs each.
+# (LAMMPS; Debian's lmp has no OpenMP package). Best of ROUNDS runs each, the engines
+# taking turns.
 # Usage: bench/run_lammps_compare.sh [BUILD_DIR] [STEPS] [ROUNDS]
 # Set SOILFABRIC_BENCH_CACHE=DIR to keep the packed specimens between runs.
 set -euo pipefail
@@ -20,31 +21,36 @@ one_cpu=()
 command -v taskset > /dev/null && one_cpu=(taskset -c "${SOILFABRIC_BENCH_CPU:-0}")
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-best() { sort -g | tail -1; }
-echo "| particles | engine | threads / ranks | particle-steps/s (best of $rounds) | SoilFabric / LAMMPS, 1 thread |"
-echo "|---|---|---|---|---|"
+best() { tr ' ' '\n' | sort -g | tail -1; }
+sf() {  # sf N THREADS: one SoilFabric run's particle-steps/s (writes the LAMMPS deck too)
+  local pin=()
+  [ "$2" = 1 ] && pin=("${one_cpu[@]}")
+  OMP_NUM_THREADS=$2 "${pin[@]}" "$bin" "$root/resources/scenes/default.json" "$1" "$steps" \
+    no-rolling --lammps "$work" | awk -F'|' '{print $7 + 0}'
+}
+lammps() {  # lammps RANKS ATOMS: one LAMMPS run's particle-steps/s on the deck in $work
+  (cd "$work" && if [ "$1" = 1 ]; then "${one_cpu[@]}" lmp -in in.bench -log none; else
+    mpirun --allow-run-as-root --oversubscribe -np "$1" lmp -in in.bench -log none; fi) |
+    awk -v n="$2" -v s="$steps" '/^Loop time of/ && $9 == s {print n * s / $4}'
+}
+echo "| particles | engine | threads / ranks | particle-steps/s (best of $rounds) | SoilFabric / LAMMPS | 1 -> 2 |"
+echo "|---|---|---|---|---|---|"
 for n in 10000 40000; do
-  declare -A rate=()
-  for t in 1 2; do
-    rate[sf$t]="$(for r in $(seq "$rounds"); do
-      pin=()
-      [ "$t" = 1 ] && pin=("${one_cpu[@]}")
-      OMP_NUM_THREADS=$t "${pin[@]}" "$bin" "$root/resources/scenes/default.json" "$n" "$steps" \
-        no-rolling --lammps "$work" | awk -F'|' '{print $7 + 0}'
-    done | best)"
+  # The engines take turns within each round, so a slow spell of the machine (minutes
+  # long on a virtual machine) falls on both rather than on one engine's runs.
+  sf1=() sf2=() lmp1=() lmp2=()
+  for r in $(seq "$rounds"); do
+    sf1+=("$(sf "$n" 1)")
+    atoms="$(sed -n 's/^\([0-9]*\) atoms$/\1/p' "$work/bench.data")"
+    lmp1+=("$(lammps 1 "$atoms")")
+    sf2+=("$(sf "$n" 2)")
+    lmp2+=("$(lammps 2 "$atoms")")
   done
-  atoms="$(sed -n 's/^\([0-9]*\) atoms$/\1/p' "$work/bench.data")"
-  for p in 1 2; do
-    rate[lmp$p]="$(cd "$work" && for r in $(seq "$rounds"); do
-      if [ "$p" = 1 ]; then "${one_cpu[@]}" lmp -in in.bench -log none; else
-        mpirun --allow-run-as-root --oversubscribe -np "$p" lmp -in in.bench -log none; fi |
-        awk -v n="$atoms" -v s="$steps" '/^Loop time of/ && $9 == s {print n * s / $4}'
-    done | best)"
-  done
-  ratio="$(awk -v a="${rate[sf1]}" -v b="${rate[lmp1]}" 'BEGIN {printf "%.2f", a / b}')"
-  printf "| %s | SoilFabric | 1 | %.3g | %s |\n" "$atoms" "${rate[sf1]}" "$ratio"
-  printf "| %s | SoilFabric | 2 | %.3g | |\n" "$atoms" "${rate[sf2]}"
-  printf "| %s | LAMMPS %s | 1 | %.3g | |\n" "$atoms" "$(lmp -h | sed -n 's/.*Simulator - \(.*\)$/\1/p' | head -1)" "${rate[lmp1]}"
-  printf "| %s | LAMMPS | 2 | %.3g | |\n" "$atoms" "${rate[lmp2]}"
-  unset rate
+  s1="$(echo "${sf1[*]}" | best)" s2="$(echo "${sf2[*]}" | best)"
+  l1="$(echo "${lmp1[*]}" | best)" l2="$(echo "${lmp2[*]}" | best)"
+  ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
+  printf "| %s | SoilFabric | 1 | %.3g | %s | |\n" "$atoms" "$s1" "$(ratio "$s1" "$l1")"
+  printf "| %s | SoilFabric | 2 | %.3g | %s | %sx |\n" "$atoms" "$s2" "$(ratio "$s2" "$l2")" "$(ratio "$s2" "$s1")"
+  printf "| %s | LAMMPS %s | 1 | %.3g | | |\n" "$atoms" "$(lmp -h | sed -n 's/.*Simulator - \(.*\)$/\1/p' | head -1)" "$l1"
+  printf "| %s | LAMMPS | 2 | %.3g | | %sx |\n" "$atoms" "$l2" "$(ratio "$l2" "$l1")"
 done

@@ -311,22 +311,15 @@ void Simulation::setTimeStep(double dt) {
 StepStatus Simulation::step(std::int64_t count) {
   const double dt = settings_.dt;
   const std::size_t n = p_.size();
+  const std::size_t runs = static_cast<std::size_t>(std::max(omp_get_max_threads(), 1));
+  bool drifted = false;  // this step's drift done at the end of the last one
   for (std::int64_t s = 0; s < count; ++s) {
     // Each thread moves the particles whose forces it sums (forEachThreadRun's particle
-    // split): their data stays in its core's cache. The drift also finds how far the particles
-    // have moved since the list was built, per thread.
-    moved2_.assign(static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)), 0.0);
-    const auto kickAndDrift = [&](const ThreadRun& run) {
-      double moved2 = 0.0;
-      for (std::size_t i = run.first; i < run.last; ++i) {
-        p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
-        p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
-        p_.position[i] += dt * p_.velocity[i];
-        moved2 = std::max(moved2, (p_.position[i] - built_at_[i]).squaredNorm());
-      }
-      moved2_[static_cast<std::size_t>(run.index)] = moved2;
-    };
-    forEachThreadRun(kickAndDrift);
+    // split): their data stays in its core's cache.
+    if (!drifted) {
+      moved2_.assign(runs, 0.0);
+      forEachThreadRun([&](const ThreadRun& run) { driftRun(run, dt); });
+    }
     wall_force_before_ = wall_force_;
     for (Wall& w : walls_) w.point += dt * w.velocity;
     if (needsRebuild(*std::max_element(moved2_.begin(), moved2_.end()))) buildNeighbourList();
@@ -334,7 +327,11 @@ StepStatus Simulation::step(std::int64_t count) {
     // after them and after the last step: only those steps keep them. The second
     // half-kick comes with the forces: walls and servos below read no particle velocity.
     const bool checked = (steps_ + 1) % kFiniteCheckEvery == 0 || s + 1 == count;
-    computeForces(checked, 0.5 * dt);
+    // The next step's drift comes with the forces, unless the checks below (or the
+    // caller, after the last step) read this step's velocities.
+    drifted = !checked;
+    if (drifted) moved2_.assign(runs, 0.0);
+    computeForces(checked, 0.5 * dt, drifted ? dt : 0.0);
     // Work of the moving walls on the particles over the step (trapezoid rule: exact
     // for a force growing linearly, as when a wall first touches a particle).
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -376,6 +373,17 @@ StepStatus Simulation::step(std::int64_t count) {
     }
   }
   return {};
+}
+
+void Simulation::driftRun(const ThreadRun& run, double dt) {
+  double moved2 = 0.0;
+  for (std::size_t i = run.first; i < run.last; ++i) {
+    p_.velocity[i] += 0.5 * dt * inv_mass_[i] * force_[i];
+    p_.angular_velocity[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+    p_.position[i] += dt * p_.velocity[i];
+    moved2 = std::max(moved2, (p_.position[i] - built_at_[i]).squaredNorm());
+  }
+  moved2_[static_cast<std::size_t>(run.index)] = moved2;
 }
 
 double Simulation::kineticEnergy() const {

@@ -210,9 +210,13 @@ class Simulation {
   // thread's), which spares most of its stores.
   // kick_dt: when > 0, each particle's velocities are then kicked by its new force and
   // torque over that time (s), in the same pass (the step's second half-kick).
-  void computeForces(bool keep_pair_results = true, double kick_dt = 0.0);
+  // drift_dt: when > 0 (with kick_dt), each run then starts the next step on its particles
+  // (driftRun over that time, s) in the same parallel region: the next step needs no
+  // region and no barrier of its own for it. Only when nothing reads the velocities before
+  // the next step's forces.
+  void computeForces(bool keep_pair_results = true, double kick_dt = 0.0, double drift_dt = 0.0);
   template <bool Friction, bool Damping, bool Rolling, bool Gravity>
-  void computeForcesFor(bool keep_pair_results, double kick_dt);
+  void computeForcesFor(bool keep_pair_results, double kick_dt, double drift_dt);
   // Whether a particle or wall has moved far enough since the last build to need a new
   // list; `moved2` is the largest squared particle displacement since then (m^2).
   bool needsRebuild(double moved2) const;
@@ -229,6 +233,10 @@ class Simulation {
     int index;
     std::span<const std::size_t> bounds;
   };
+  // A step's first half-kick (from force_ and torque_) and drift over dt (s) of the run's
+  // particles; moved2_[run.index] becomes their largest squared displacement since the
+  // last list build.
+  void driftRun(const ThreadRun& run, double dt);
   // The first listed pair whose first particle is i or later (pairs_ is sorted by i).
   std::int64_t firstPairOf(std::size_t i) const;
   void driveServoWalls();

@@ -85,9 +85,9 @@ ContactFeatures contactFeatures(const SimulationSettings& s) {
   return f;
 }
 
-void Simulation::computeForces(bool keep_pair_results, double kick_dt) {
+void Simulation::computeForces(bool keep_pair_results, double kick_dt, double drift_dt) {
   // One instantiation per combination of features, chosen once per step.
-  using Kernel = void (Simulation::*)(bool, double);
+  using Kernel = void (Simulation::*)(bool, double, double);
   static constexpr Kernel kernels[16] = {
       &Simulation::computeForcesFor<false, false, false, false>,
       &Simulation::computeForcesFor<false, false, false, true>,
@@ -108,7 +108,7 @@ void Simulation::computeForces(bool keep_pair_results, double kick_dt) {
   };
   const ContactFeatures& f = features_;
   (this->*kernels[(f.friction ? 8 : 0) + (f.damping ? 4 : 0) + (f.rolling ? 2 : 0) +
-                  (f.gravity ? 1 : 0)])(keep_pair_results, kick_dt);
+                  (f.gravity ? 1 : 0)])(keep_pair_results, kick_dt, drift_dt);
 }
 
 std::int64_t Simulation::firstPairOf(std::size_t i) const {
@@ -119,7 +119,7 @@ std::int64_t Simulation::firstPairOf(std::size_t i) const {
 }
 
 template <bool Friction, bool Damping, bool Rolling, bool Gravity>
-void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
+void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt, double drift_dt) {
   const std::size_t n = p_.size();
   const double dt = settings_.dt;
   const ContactParameters& pp = settings_.particle;
@@ -362,6 +362,9 @@ void Simulation::computeForcesFor(bool keep_pair_results, double kick_dt) {
       addEarlierRuns(run.first, run.last, begin);
     }
     particleRun(run.first, run.last);
+    // No other run reads these particles any more: the earlier runs' tails, the only
+    // readers, are done (waited for above).
+    if (drift_dt > 0.0) driftRun(run, drift_dt);
   };
   forEachThreadRun(ownRun);
   // Wall totals: per chunk of particles (in internal order) then over the chunks in
