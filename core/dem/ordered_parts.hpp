@@ -14,27 +14,27 @@
 namespace soilfabric::dem {
 
 /// Sizes `v` to `n` items for a list rebuilt every few builds, its contents to be
-/// rewritten: the storage is kept while it fits, grown an eighth beyond `n` when it must
+/// rewritten: the storage is kept while it fits, grown a sixteenth beyond `n` when it must
 /// grow (not doubled, as a plain resize would), and given back when it holds more than
 /// half as much again as needed (the list shrank for good). The contents are then unset.
 template <typename T>
 void resizeStorage(std::vector<T>& v, std::size_t n) {
   if (n > v.capacity() || v.capacity() > n + n / 2 + 256) {
     std::vector<T> fresh;
-    fresh.reserve(n + n / 8);
+    fresh.reserve(n + n / 16);
     v.swap(fresh);
   }
   v.resize(n);
 }
 
 /// The same for a vector just filled: storage more than half again its size is
-/// trimmed to an eighth beyond it, the contents kept.
+/// trimmed to a sixteenth beyond it, the contents kept.
 template <typename T>
 void trimStorage(std::vector<T>& v) {
   const std::size_t n = v.size();
   if (v.capacity() <= n + n / 2 + 256) return;
   std::vector<T> tight;
-  tight.reserve(n + n / 8);
+  tight.reserve(n + n / 16);
   tight.assign(v.begin(), v.end());
   v.swap(tight);
 }

@@ -64,11 +64,11 @@ class TestOrderedParts : public QObject {
     resizeStorage(v, 1000);
     QCOMPARE(v.size(), std::size_t{1000});
     const double* storage = v.data();
-    resizeStorage(v, 1100);  // within the eighth kept in hand: the same storage
+    resizeStorage(v, 1050);  // within the sixteenth kept in hand: the same storage
     QCOMPARE(v.data(), storage);
-    resizeStorage(v, 2000);  // beyond it: grown to 2000 and an eighth, not doubled
+    resizeStorage(v, 2000);  // beyond it: grown to 2000 and a sixteenth, not doubled
     QCOMPARE(v.size(), std::size_t{2000});
-    QCOMPARE(v.capacity(), std::size_t{2250});
+    QCOMPARE(v.capacity(), std::size_t{2125});
     resizeStorage(v, 100);  // far less needed: given back
     QVERIFY(v.capacity() < 1000);
   }
