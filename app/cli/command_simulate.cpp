@@ -177,6 +177,7 @@ int runSimulateCommand(const Args& args) {
   }
   progress.finish("t = " + formatShort(sim.time()) + " s, kinetic energy " +
                   formatShort(sim.kineticEnergy()) + " J");
+  sim.releaseListScratch();
   result.particles = sim.state();
   result.contacts = sim.contacts();
   frames.addFinal(sim.time(), result.particles, result.contacts);

@@ -357,6 +357,12 @@ void Simulation::listPairsBySecond() {
   second_offset_[n] = static_cast<std::int32_t>(m);
 }
 
+void Simulation::releaseListScratch() {
+  kept_pairs_ = {};
+  wall_entries_ = {};
+  std::vector<Vec3>().swap(spare_springs_);
+}
+
 bool Simulation::needsRebuild(double moved2) const {
   const double limit = 0.25 * skin_ * skin_;  // half the skin, squared
   // A wall that moved half the skin towards a particle may close a gap of the skin with

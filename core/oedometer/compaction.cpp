@@ -454,6 +454,7 @@ CompactionResult runCompaction(const ParticleSet& specimen, const Scene& scene,
     appendSample(result.series, sim, cell, stage, specimen.size());
   }
   result.steps = sim.stepCount();
+  sim.releaseListScratch();
   result.particles = sim.state();
   result.contacts = sim.contacts();
   frames.addFinal(sim.time(), result.particles, result.contacts);
