@@ -580,6 +580,31 @@ class TestDemContact : public QObject {
     QVERIFY(walls[0][1].point.x() < box[1].point.x());  // the servo drove its wall in
   }
 
+  void releasingTheListScratchChangesNothing() {
+    // The list builds' kept storage given back between calls (as before a final result
+    // is gathered) and allocated again by the next build: the same states to the bit.
+    const auto [ps, box] = collidingLattice();
+    SimulationSettings s;
+    s.dt = 2e-7;
+    omp_set_num_threads(2);
+    std::vector<ParticleSet> results;
+    int released = 0;  // calls after which the scratch held something
+    for (const bool release : {false, true}) {
+      Simulation sim(ps, box, s);
+      for (int chunk = 0; chunk < 15; ++chunk) {
+        QVERIFY(sim.step(100).ok);
+        if (!release) continue;
+        const std::size_t held = sim.memoryBytes();
+        sim.releaseListScratch();
+        QVERIFY(sim.memoryBytes() <= held);
+        if (sim.memoryBytes() < held) ++released;
+      }
+      results.push_back(sim.state());
+    }
+    QVERIFY(released >= 2);  // lists were built again after a release
+    QVERIFY(results[0] == results[1]);
+  }
+
   void whenTheListsAreBuiltChangesNoSum() {
     // A thicker skin lists more pairs that are apart, as a list built at another step
     // does (a resumed run builds at other steps than one never stopped): the forces and
