@@ -49,11 +49,12 @@ class OrderedParts {
   void make(std::size_t items, bool parallel, Produce&& produce) {
     const std::size_t parts =
         parallel ? static_cast<std::size_t>(std::max(omp_get_max_threads(), 1)) : 1;
-    if (parts_.size() < parts) parts_.resize(parts);
+    parts_.resize(parts);
     first_.assign(parts + 1, 0);
     offset_.assign(parts + 1, 0);
     for (std::size_t p = 0; p <= parts; ++p) first_[p] = items * p / parts;
-#pragma omp parallel for schedule(static) num_threads(static_cast <int>(parts)) if (parts > 1)
+    const int team = static_cast<int>(parts);
+#pragma omp parallel for schedule(static) num_threads(team) if (parts > 1)
     for (std::size_t p = 0; p < parts; ++p) {
       parts_[p].clear();
       produce(first_[p], first_[p + 1], parts_[p]);
@@ -75,8 +76,8 @@ class OrderedParts {
   template <typename ForEach>
   void forEachPart(ForEach&& for_each) const {
     const std::size_t parts = this->parts();
-#pragma omp parallel for schedule(static) \
-    num_threads(static_cast <int>(std::max <std::size_t>(parts, 1))) if (parts > 1)
+    const int team = static_cast<int>(std::max<std::size_t>(parts, 1));
+#pragma omp parallel for schedule(static) num_threads(team) if (parts > 1)
     for (std::size_t p = 0; p < parts; ++p) for_each(p);
   }
 

@@ -177,7 +177,7 @@ class Simulation {
   /// any static equilibrium: for minimisers that damp the path only. Throws InputError for
   /// e outside (0, 1].
   void setNormalRestitution(std::optional<double> e);
-  /// Gives back the storage the list builds keep from one build to the next (about 40
+  /// Gives back the storage the list builds keep from one build to the next (about 35
   /// bytes per listed pair), for a caller about to gather large results after its last
   /// step: the peak is then what a build or the results need, not both. A later build
   /// allocates it again.

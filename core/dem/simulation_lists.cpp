@@ -292,7 +292,8 @@ void Simulation::listPairsBySecond() {
   std::vector<std::size_t> bound(parts + 1);
   for (std::size_t p = 0; p <= parts; ++p) bound[p] = n * p / parts;
   std::vector<std::int32_t> part_reach(parts, -1), part_count(parts, 0);
-#pragma omp parallel num_threads(static_cast <int>(parts)) if (parts > 1)
+  const int team = static_cast<int>(parts);
+#pragma omp parallel num_threads(team) if (parts > 1)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num()),
                threads = static_cast<std::size_t>(omp_get_num_threads());
