@@ -225,12 +225,12 @@ class Simulation {
   // Whether a particle or wall has moved far enough since the last build to need a new
   // list; `moved2` is the largest squared particle displacement since then (m^2).
   bool needsRebuild(double moved2) const;
-  // On several threads: each thread runs every phase (a callable taking a ThreadRun) on
-  // its own run of particles, the phases separated by barriers; the runs follow the
-  // threads' measured speeds (shares_, on the phases' summed time). Below kParallelFrom
-  // particles, or on one thread, the phases run on one run of all particles.
-  template <typename... Phases>
-  void forEachThreadRun(Phases&&... phases);
+  // On several threads: each thread runs `work` (a callable taking a ThreadRun) on its
+  // own run of particles; the runs follow the threads' measured speeds (shares_, on the
+  // time `work` took). Below kParallelFrom particles, or on one thread, `work` runs on one
+  // run of all particles.
+  template <typename Work>
+  void forEachThreadRun(Work&& work);
   // One thread's run of particles, [first, last), and where all the runs are: run r is
   // [bounds[r], bounds[r + 1]).
   struct ThreadRun {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Simulation::forEachThreadRun, shared by the force loops (simulation_forces.cpp) and the
-/// integration (simulation.cpp): each thread runs every phase on its own run of particles,
+/// integration (simulation.cpp): each thread works on its own run of particles,
 /// the runs sized by the threads' measured speeds (thread_shares.hpp); a set too small for
 /// threads, or one thread, is one run on the calling thread.
 
@@ -12,13 +12,13 @@
 
 namespace soilfabric::dem {
 
-template <typename... Phases>
-void Simulation::forEachThreadRun(Phases&&... phases) {
+template <typename Work>
+void Simulation::forEachThreadRun(Work&& work) {
   const int team = omp_get_max_threads();
   const std::size_t n = p_.size();
   if (n <= detail::kParallelFrom || team <= 1) {
     const std::size_t whole[] = {0, n};
-    (phases(ThreadRun{0, n, 0, whole}), ...);  // one run of every particle, on this thread
+    work(ThreadRun{0, n, 0, whole});  // one run of every particle, on this thread
     return;
   }
   shares_.use(team);
@@ -34,21 +34,10 @@ void Simulation::forEachThreadRun(Phases&&... phases) {
       for (int r = 0; r <= threads; ++r) even.push_back(n * static_cast<std::size_t>(r) / threads);
     }
     const std::vector<std::size_t>& bounds = planned ? planned_bounds : even;
-    const ThreadRun own{bounds[static_cast<std::size_t>(t)],
-                        bounds[static_cast<std::size_t>(t) + 1], t, bounds};
-    double busy = 0.0;
-    bool later = false;
-    const auto run = [&](auto& phase) {
-      if (later) {
-#pragma omp barrier
-      }
-      later = true;
-      const double start = omp_get_wtime();
-      phase(own);
-      busy += omp_get_wtime() - start;
-    };
-    (run(phases), ...);
-    if (planned) shares_.record(t, busy);
+    const double start = omp_get_wtime();
+    work(ThreadRun{bounds[static_cast<std::size_t>(t)], bounds[static_cast<std::size_t>(t) + 1], t,
+                   bounds});
+    if (planned) shares_.record(t, omp_get_wtime() - start);
   }
   shares_.rebalance();
 }
