@@ -16,28 +16,6 @@ namespace soilfabric::dem {
 using detail::kParallelFrom;
 using detail::kSpringsCarried;
 
-namespace {
-
-// A list made chunk by chunk in parallel, produce(first, end, out) appending what items
-// [first, end) give, the chunks joined in order: the same list whatever the thread count.
-template <typename Item, typename Produce>
-std::vector<Item> joinedChunks(std::size_t items, std::size_t chunk, bool parallel,
-                               Produce&& produce) {
-  const std::size_t chunks = (items + chunk - 1) / chunk;
-  std::vector<std::vector<Item>> parts(chunks);
-#pragma omp parallel for schedule(dynamic) if (parallel)
-  for (std::size_t c = 0; c < chunks; ++c)
-    produce(c * chunk, std::min(items, (c + 1) * chunk), parts[c]);
-  std::size_t total = 0;
-  for (const std::vector<Item>& part : parts) total += part.size();
-  std::vector<Item> joined;
-  joined.reserve(total);
-  for (const std::vector<Item>& part : parts) joined.insert(joined.end(), part.begin(), part.end());
-  return joined;
-}
-
-}  // namespace
-
 // Neighbours in space become neighbours in memory: particles sorted by the cell (one
 // largest diameter wide) they start in, z slowest. Ids are kept in id_of_.
 void Simulation::orderByCell() {
@@ -86,32 +64,36 @@ std::vector<Simulation::Pair> Simulation::searchPairs(double extra) const {
   for (std::size_t i = 0; i < n; ++i)
     grid.insert(static_cast<std::int32_t>(i), p_.position[i], p_.radius[i]);
   // Chunks of particles searched in parallel, each pair once (from the finer particle
-  // of two sizes, see forEachPartner), then ordered by first particle and partner: the
-  // same list whatever the chunks. Small chunks share the search evenly between threads
-  // (4,096 particles a chunk gave 10,000 grains three chunks, split 2:1 between two).
+  // of two sizes, see forEachPartner), then ordered by first particle (a counting sort
+  // over the chunks in order) and partner: the same list whatever the chunks. Small
+  // chunks share the search evenly between threads (4,096 particles a chunk gave 10,000
+  // grains three chunks, split 2:1 between two).
   constexpr std::size_t kSearchChunk = 512;
-  const std::vector<Pair> found = joinedChunks<Pair>(
-      n, kSearchChunk, n > kParallelFrom,
-      [&](std::size_t first, std::size_t end, std::vector<Pair>& out) {
-        for (std::size_t i = first; i < end; ++i) {
-          const Vec3& pi = p_.position[i];
-          const auto id = static_cast<std::int32_t>(i);
-          grid.forEachPartner(id, extra, [&](std::int32_t j, const Vec3& pj, double rj) {
-            const double reach = p_.radius[i] + rj + extra;
-            if ((pj - pi).squaredNorm() < reach * reach)
-              out.push_back({std::min(id, j), std::max(id, j)});
-          });
-        }
+  std::vector<std::vector<Pair>> found((n + kSearchChunk - 1) / kSearchChunk);
+#pragma omp parallel for schedule(dynamic) if (n > kParallelFrom)
+  for (std::size_t c = 0; c < found.size(); ++c) {
+    for (std::size_t i = c * kSearchChunk, end = std::min(n, i + kSearchChunk); i < end; ++i) {
+      const Vec3& pi = p_.position[i];
+      const auto id = static_cast<std::int32_t>(i);
+      grid.forEachPartner(id, extra, [&](std::int32_t j, const Vec3& pj, double rj) {
+        const double reach = p_.radius[i] + rj + extra;
+        if ((pj - pi).squaredNorm() < reach * reach)
+          found[c].push_back({std::min(id, j), std::max(id, j)});
       });
-  // By first particle (a counting sort), then each particle's partners in order.
+    }
+  }
   std::vector<std::int32_t> start(n + 1, 0);
-  for (const Pair& pair : found) ++start[static_cast<std::size_t>(pair.i) + 1];
+  for (const std::vector<Pair>& chunk : found) {
+    for (const Pair& pair : chunk) ++start[static_cast<std::size_t>(pair.i) + 1];
+  }
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<Pair> pairs(found.size());
+  std::vector<Pair> pairs(static_cast<std::size_t>(start[n]));
   {
     std::vector<std::int32_t> next(start.begin(), start.end() - 1);
-    for (const Pair& pair : found)
-      pairs[static_cast<std::size_t>(next[static_cast<std::size_t>(pair.i)]++)] = pair;
+    for (const std::vector<Pair>& chunk : found) {
+      for (const Pair& pair : chunk)
+        pairs[static_cast<std::size_t>(next[static_cast<std::size_t>(pair.i)]++)] = pair;
+    }
   }
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)
   for (std::size_t i = 0; i < n; ++i) {
