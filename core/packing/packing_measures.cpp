@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "packing/sphere_grid.hpp"
 
@@ -70,10 +71,18 @@ double sizeDistanceCorrelation(const ParticleSet& ps) {
   return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
 }
 
-// Void fractions by sampling a regular grid of points: exact in the limit, deterministic.
+// Void fractions by stratified sampling: one point drawn uniformly in each cell of a
+// regular grid, from a fixed seed (deterministic). The expected fraction of points in the
+// solid is then the true one for any region, however the grains are ordered. Points at
+// the cells' centres are not: in a wall layer of equal grains, whose centres lie one
+// radius from the wall, a grid spacing near one diameter put a whole plane of points
+// through the first layer's centres (NG Cu 2.0 at 77k, 0.49 mm spacing and 0.47 mm
+// grains: wall layer 0.355 against 0.395 integrated exactly; docs/benchmarks.md).
 void measureProfile(const ParticleSet& ps, const SphereGrid& grid, const Container& container,
                     int shells, int samples, PackingMeasures& m) {
   const Vec3 size = container.extent();
+  std::mt19937_64 jitter(0x5eedf00d);
+  const auto draw = [&jitter] { return static_cast<double>(jitter() >> 11) * 0x1.0p-53; };
   const double largest_diameter = 2.0 * *std::max_element(ps.radius.begin(), ps.radius.end());
   std::vector<std::int64_t> total(static_cast<std::size_t>(shells), 0),
       solid(static_cast<std::size_t>(shells), 0);
@@ -81,8 +90,10 @@ void measureProfile(const ParticleSet& ps, const SphereGrid& grid, const Contain
   for (int iz = 0; iz < samples; ++iz) {
     for (int iy = 0; iy < samples; ++iy) {
       for (int ix = 0; ix < samples; ++ix) {
-        const Vec3 p =
-            (Vec3(ix + 0.5, iy + 0.5, iz + 0.5) / samples - Vec3::Constant(0.5)).cwiseProduct(size);
+        // Drawn one by one: the order of a constructor's arguments is unspecified.
+        Vec3 cell_point(ix, iy, iz);
+        for (int axis = 0; axis < 3; ++axis) cell_point[axis] += draw();
+        const Vec3 p = (cell_point / samples - Vec3::Constant(0.5)).cwiseProduct(size);
         if (container.distanceToWall(p) < 0.0) continue;
         bool inside_solid = false;
         grid.forEachNear(p, 0.0, [&](std::int32_t, const Vec3& centre, double r) {

@@ -39,8 +39,11 @@ struct PackingMeasures {
   double size_distance_correlation = 0.0;  ///< Pearson correlation of d with |x| (-).
 };
 
-/// Measures `particles` in `container`. The profile samples `samples_per_axis`^3 points
-/// on a regular grid (deterministic) into `shells` shells.
+/// Measures `particles` in `container`. The profile and the core, shell and wall-layer
+/// porosities sample `samples_per_axis`^3 points, one drawn uniformly within each cell of
+/// a regular grid from a fixed seed (deterministic, unbiased for any arrangement of the
+/// grains), into `shells` shells. Their statistical error is about
+/// sqrt(n (1 - n) / points in the region): 0.003 for the core at the default 64.
 PackingMeasures measurePacking(const ParticleSet& particles, const Container& container,
                                int shells = 10, int samples_per_axis = 64);
 

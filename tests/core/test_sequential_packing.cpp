@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "common/error.hpp"
@@ -403,6 +404,29 @@ class TestSequentialPacking : public QObject {
     const PackingMeasures large = measurePacking(one, Container::box(Vec3::Constant(0.02)), 10, 40);
     QCOMPARE(large.shell_porosity.value_or(-1.0), 1.0);
     QVERIFY(large.core_porosity.has_value() && *large.core_porosity < 1.0);
+  }
+
+  void porosityOfALatticeIsMeasuredWithoutAliasing() {
+    // Equal touching grains on a simple cubic lattice of 0.5 mm, its cells aligned with the
+    // measure's regions: every region's porosity is 1 - pi/6. The measure's grid (0.25 mm)
+    // puts each cell's centre within 0.22 mm of a grain centre, so points at the cells'
+    // centres would all fall in the solid and read porosity 0.
+    const double spacing = 0.5e-3, r = 0.25e-3;
+    const int per_axis = 20;
+    ParticleSet lattice;
+    for (int k = 0; k < per_axis; ++k)
+      for (int j = 0; j < per_axis; ++j)
+        for (int i = 0; i < per_axis; ++i)
+          lattice.add((Vec3(i, j, k) + Vec3::Constant(0.5 - 0.5 * per_axis)) * spacing, r, 2650.0,
+                      0);
+    const Container box = Container::box(Vec3::Constant(per_axis * spacing));
+    const PackingMeasures m = measurePacking(lattice, box, 5, 2 * per_axis);
+    const double exact = 1.0 - std::numbers::pi / 6.0;
+    QVERIFY(std::abs(m.porosity - exact) < 1e-12);
+    QVERIFY(m.core_porosity && m.shell_porosity && m.wall_layer_porosity);
+    for (const double n : {*m.core_porosity, *m.shell_porosity, *m.wall_layer_porosity})
+      QVERIFY2(std::abs(n - exact) < 0.02, qPrintable(QString::number(n)));
+    QVERIFY(std::abs(m.profile.back().porosity - exact) < 0.02);  // 0.8 < u <= 1
   }
 
   void seedThatDoesNotFitIsAnInputError() {
