@@ -406,6 +406,30 @@ class TestSequentialPacking : public QObject {
     QVERIFY(large.core_porosity.has_value() && *large.core_porosity < 1.0);
   }
 
+  void equalGrainsDensifyToRandomClosePacking() {
+    // Equal frictionless spheres pack randomly no denser than porosity about 0.36 (random
+    // close packing). Grown, a column of one size is far looser; densified, its core must
+    // reach that limit (a relaxation stopped short reads more) and cannot pass it without
+    // overlaps or order. So the column jams above the container height asked for 0.35.
+    const GradingCurve curve({{0.99e-3, 0}, {1.01e-3, 100}});
+    const Container box = Container::box(Vec3::Constant(12e-3));
+    const ParticleList list = buildParticleList(splitEqualMass(curve, 1), box, {0.35, 2650});
+    const Case c{makeGsdReport(curve, list), box};
+    PackingOptions o;
+    o.arrangement = Arrangement::LayerWise;
+    const PackingResult grown = pack(c, o.arrangement, PackingFill::Complete, 1, false);
+    const PackingResult dense = pack(c, o.arrangement, PackingFill::Complete, 1, true);
+    const PackingReport before = makePackingReport(grown, box, 0.35, o);
+    const PackingReport after = makePackingReport(dense, box, 0.35, o);
+    QVERIFY(dense.densification.jammed);
+    QVERIFY(before.measures.core_porosity && after.measures.core_porosity);
+    const double core = *after.measures.core_porosity;
+    QVERIFY2(*before.measures.core_porosity > 0.39,
+             qPrintable(QString::number(*before.measures.core_porosity)));
+    QVERIFY2(core > 0.345 && core < 0.38, qPrintable(QString::number(core)));
+    QVERIFY2(after.measures.porosity > 0.36, qPrintable(QString::number(after.measures.porosity)));
+  }
+
   void porosityOfALatticeIsMeasuredWithoutAliasing() {
     // Equal touching grains on a simple cubic lattice of 0.5 mm, its cells aligned with the
     // measure's regions: every region's porosity is 1 - pi/6. The measure's grid (0.25 mm)
