@@ -44,14 +44,26 @@ PackingReport makePackingReport(const PackingResult& result, const Container& co
     r.asked += p.asked;
   }
   if (result.column.taller_than_container) {
-    r.warnings.push_back(
-        "the " + std::string(arrangementName(options.arrangement)) +
-        " arrangement of this grading cannot reach porosity " + formatShort(target_porosity) +
-        " without overlaps" +
-        (result.densification.applied ? " (densified, its frictionless grains jammed first)" : "") +
-        ": the specimen is packed at porosity " + formatShort(r.measures.porosity) + ", " +
+    const std::string packed_at =
+        "the specimen is packed at porosity " + formatShort(r.measures.porosity) + ", " +
         formatShort(r.specimen_height * 1e3) + " mm tall in a " +
-        formatShort(r.container_height * 1e3) + " mm container (the piston starts at its top)");
+        formatShort(r.container_height * 1e3) + " mm container (the piston starts at its top)";
+    // Only a densified column that jammed shows what the arrangement cannot reach; one
+    // left as grown says nothing of it (densified, the same list may reach the target).
+    std::string why;
+    if (result.densification.jammed) {
+      why = "the " + std::string(arrangementName(options.arrangement)) +
+            " arrangement of this grading cannot reach porosity " + formatShort(target_porosity) +
+            " without overlaps (densified, its frictionless grains jammed first)";
+    } else if (result.cancelled) {
+      why = "the packing was cancelled before its column was pressed to the container height";
+    } else {
+      why =
+          "the column grew taller than the container and was not densified (specimen.densify "
+          "is false), so it is looser than porosity " +
+          formatShort(target_porosity);
+    }
+    r.warnings.push_back(why + ": " + packed_at);
   }
   if (r.placed < r.asked && !result.cancelled) {
     r.warnings.push_back("only " + std::to_string(r.placed) + " of " + std::to_string(r.asked) +

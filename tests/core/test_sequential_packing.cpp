@@ -273,6 +273,16 @@ class TestSequentialPacking : public QObject {
       QCOMPARE(dense.particles.size(), grown.particles.size());
       // Only a column that grew taller than the container is densified.
       QCOMPARE(dense.densification.applied, grown.column.taller_than_container);
+      // As grown, the warning names the setting, not a limit of the arrangement; densified,
+      // only a jam earns the limit.
+      const auto warned = [](const PackingReport& report, const char* words) {
+        return std::any_of(
+            report.warnings.begin(), report.warnings.end(),
+            [&](const std::string& w) { return w.find(words) != std::string::npos; });
+      };
+      QCOMPARE(warned(before, "specimen.densify is false"), grown.column.taller_than_container);
+      QVERIFY(!warned(before, "cannot reach"));
+      QCOMPARE(warned(after, "jammed first"), dense.densification.jammed);
       if (!dense.densification.applied) {
         QVERIFY(dense.particles == grown.particles);
         continue;
