@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "common/unit_draw.hpp"
 #include "packing/sphere_grid.hpp"
 
 namespace soilfabric {
@@ -82,7 +83,6 @@ void measureProfile(const ParticleSet& ps, const SphereGrid& grid, const Contain
                     int shells, int samples, PackingMeasures& m) {
   const Vec3 size = container.extent();
   std::mt19937_64 jitter(0x5eedf00d);
-  const auto draw = [&jitter] { return static_cast<double>(jitter() >> 11) * 0x1.0p-53; };
   const double largest_diameter = 2.0 * *std::max_element(ps.radius.begin(), ps.radius.end());
   std::vector<std::int64_t> total(static_cast<std::size_t>(shells), 0),
       solid(static_cast<std::size_t>(shells), 0);
@@ -92,7 +92,7 @@ void measureProfile(const ParticleSet& ps, const SphereGrid& grid, const Contain
       for (int ix = 0; ix < samples; ++ix) {
         // Drawn one by one: the order of a constructor's arguments is unspecified.
         Vec3 cell_point(ix, iy, iz);
-        for (int axis = 0; axis < 3; ++axis) cell_point[axis] += draw();
+        for (int axis = 0; axis < 3; ++axis) cell_point[axis] += unitDraw(jitter);
         const Vec3 p = (cell_point / samples - Vec3::Constant(0.5)).cwiseProduct(size);
         if (container.distanceToWall(p) < 0.0) continue;
         bool inside_solid = false;

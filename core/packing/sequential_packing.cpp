@@ -14,6 +14,7 @@
 #include "common/error.hpp"
 #include "common/huge_page_allocator.hpp"
 #include "common/number_format.hpp"
+#include "common/unit_draw.hpp"
 #include "packing/face_set.hpp"
 #include "packing/front_queue.hpp"
 #include "packing/packing_measures.hpp"
@@ -39,9 +40,6 @@ struct Face {
   // finer trial too, its outcome is known without a grid query.
   std::array<std::int32_t, 2> blocked_by{kNone, kNone};
 };
-
-// Doubles from raw 64-bit draws, identical on every platform (std distributions are not).
-double unitDraw(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 // A uniformly random rotation from the next three draws of `rng`.
 Eigen::Matrix3d randomRotation(std::mt19937_64& rng) {
